@@ -1,0 +1,61 @@
+// The `specula` command line: render, cosn, profile. Each subcommand registers itself (command.h).
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "apps/command.h"
+#include "shading/cpu_support.h"
+
+namespace specula::cli {
+namespace {
+std::vector<std::pair<int, CommandSetup>>& registry() {
+  static std::vector<std::pair<int, CommandSetup>> commands;
+  return commands;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(int order, CommandSetup setup) {
+  registry().emplace_back(order, setup);
+}
+
+}  // namespace specula::cli
+
+int main(int argc, char** argv) {
+  using namespace specula::cli;
+  // Before anything that may execute AVX2 code (this file and cpu_support.cpp are safe).
+  if (!specula::cpu_supports_lanes()) {
+    std::fprintf(stderr,
+                 "specula: unsupported CPU: this build needs AVX2 and FMA; rebuild with "
+                 "-DSPECULA_SIMD=scalar\n");
+    return kExitUsage;
+  }
+  CLI::App app{"specula: a CPU rasterizer with eight-wide Phong/Blinn shading and a library of "
+               "fast cos^n approximations measured against exact pow"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("specula 0.1.0 (") + specula::lane_isa_name() + ")");
+  auto commands = registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [order, setup] : commands) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and a pointer to --help
+    return kExitUsage;
+  } catch (const Failure& e) {
+    std::fprintf(stderr, "specula: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "specula: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

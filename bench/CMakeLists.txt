@@ -1,0 +1,16 @@
+find_package(benchmark REQUIRED CONFIG)
+find_library(SLEEF_LIBRARY sleef)
+find_path(SLEEF_INCLUDE_DIR sleef.h)
+
+# One program per bench/bench_*.cpp.
+file(GLOB SPECULA_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${SPECULA_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE specula_internal benchmark::benchmark)
+  if(SLEEF_LIBRARY AND SLEEF_INCLUDE_DIR)
+    target_compile_definitions(${name} PRIVATE SPECULA_HAVE_SLEEF=1)
+    target_include_directories(${name} PRIVATE ${SLEEF_INCLUDE_DIR})
+    target_link_libraries(${name} PRIVATE ${SLEEF_LIBRARY})
+  endif()
+endforeach()

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The README's two Quick start commands.
+#   scripts/quickstart.sh demo   install what is missing, build Release, run the main job
+#   scripts/quickstart.sh test   install what is missing, build the three CI configurations
+#                                (Release AVX2, scalar lanes, ASan+UBSan) and run ctest in each
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+jobs=$(nproc 2>/dev/null || echo 2)
+
+bash scripts/install-deps.sh
+
+configure_and_build() {  # dir, cmake args...
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+case "${1:-}" in
+  demo)
+    configure_and_build build -DCMAKE_BUILD_TYPE=Release -DSPECULA_BUILD_TESTS=OFF
+    mkdir -p out
+    build/bin/specula cosn accuracy --csv out/cosn-accuracy.csv
+    echo "wrote $root/out/cosn-accuracy.csv"
+    ;;
+  test)
+    configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=avx2
+    ctest --test-dir build-release --output-on-failure -j "$jobs"
+    configure_and_build build-scalar -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=scalar \
+      -DSPECULA_BUILD_BENCH=OFF
+    ctest --test-dir build-scalar --output-on-failure -j "$jobs"
+    configure_and_build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECULA_SIMD=avx2 \
+      -DSPECULA_BUILD_BENCH=OFF -DSPECULA_SANITIZE=address,undefined
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: scripts/quickstart.sh demo|test" >&2
+    exit 2
+    ;;
+esac

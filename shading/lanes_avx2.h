@@ -1,0 +1,356 @@
+// Eight-wide lane types over AVX2 + FMA: F8 (float), I8 (int32), M8 (lane mask), D8 (double).
+//
+// This header and lanes_scalar.h are the only places in specula with intrinsics. Both define the
+// same API with the same results bit for bit, except rcp_nr/rsqrt_nr (see there). Style after
+// Embree's vfloat8/vint8/vboolf8: thin value types, free functions, named constants.
+//
+// Rules every implementation follows (tested on both, tests/test_lanes.cpp):
+//  - min(a, b) = a < b ? a : b and max(a, b) = a > b ? a : b, lane by lane. So when either input
+//    is NaN, the result is b (x86 MINPS semantics). Pass the value you want on NaN as b.
+//  - Comparisons are IEEE ordered (false on NaN), except != which is true on NaN.
+//  - to_int truncates toward zero, to_int_nearest rounds half to even; out-of-range or NaN
+//    gives INT32_MIN (0x80000000) in both implementations.
+//  - rcp_nr / rsqrt_nr: hardware estimate + one Newton step, about 23 bits; NOT bit-identical
+//    across CPU vendors, so never on a path that reaches pixels (DESIGN.md determinism rule).
+#pragma once
+
+#if !defined(__AVX2__) || !defined(__FMA__)
+#error "lanes_avx2.h needs -mavx2 -mfma; configure with SPECULA_SIMD=scalar for other CPUs"
+#endif
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace specula {
+
+struct M8;
+struct I8;
+
+// Eight float lanes.
+struct F8 {
+  __m256 v;
+  F8() = default;
+  F8(__m256 x) : v(x) {}
+  F8(float x) : v(_mm256_set1_ps(x)) {}
+  static F8 zero() { return _mm256_setzero_ps(); }
+  // 0, 1, ..., 7
+  static F8 step() { return _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7); }
+  static F8 load(const float* p) { return _mm256_load_ps(p); }  // p 32-byte aligned
+  static F8 loadu(const float* p) { return _mm256_loadu_ps(p); }
+  void store(float* p) const { _mm256_store_ps(p, v); }
+  void storeu(float* p) const { _mm256_storeu_ps(p, v); }
+  float operator[](int i) const {
+    alignas(32) float t[8];
+    store(t);
+    return t[i];
+  }
+};
+
+// Eight int32 lanes.
+struct I8 {
+  __m256i v;
+  I8() = default;
+  I8(__m256i x) : v(x) {}
+  I8(int32_t x) : v(_mm256_set1_epi32(x)) {}
+  static I8 zero() { return _mm256_setzero_si256(); }
+  static I8 step() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+  static I8 load(const int32_t* p) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(p)); }
+  static I8 loadu(const int32_t* p) {
+    return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+  }
+  void store(int32_t* p) const { _mm256_store_si256(reinterpret_cast<__m256i*>(p), v); }
+  void storeu(int32_t* p) const { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v); }
+  int32_t operator[](int i) const {
+    alignas(32) int32_t t[8];
+    store(t);
+    return t[i];
+  }
+};
+
+// Eight lane masks: each lane all ones (true) or all zeros (false), held in a float register.
+struct M8 {
+  __m256 v;
+  M8() = default;
+  M8(__m256 x) : v(x) {}
+  explicit M8(bool b) : v(_mm256_castsi256_ps(_mm256_set1_epi32(b ? -1 : 0))) {}
+  // Lane i is true when bit i of `bits` is set.
+  static M8 from_bits(unsigned bits) {
+    const __m256i lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    const __m256i b = _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), lane_bit);
+    return _mm256_castsi256_ps(_mm256_cmpeq_epi32(b, lane_bit));
+  }
+  // Lanes [0, count) true, the rest false; count is clamped to [0, 8].
+  static M8 first(int count) {
+    return _mm256_castsi256_ps(
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(count), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+  }
+  // Bit i set when lane i is true.
+  unsigned bits() const { return static_cast<unsigned>(_mm256_movemask_ps(v)); }
+  bool operator[](int i) const { return (bits() >> i) & 1u; }
+};
+
+// ---- M8 ----
+inline M8 operator&(M8 a, M8 b) { return _mm256_and_ps(a.v, b.v); }
+inline M8 operator|(M8 a, M8 b) { return _mm256_or_ps(a.v, b.v); }
+inline M8 operator^(M8 a, M8 b) { return _mm256_xor_ps(a.v, b.v); }
+inline M8 operator!(M8 a) { return _mm256_xor_ps(a.v, _mm256_castsi256_ps(_mm256_set1_epi32(-1))); }
+// a & !b
+inline M8 andnot(M8 a, M8 b) { return _mm256_andnot_ps(b.v, a.v); }
+inline M8& operator&=(M8& a, M8 b) { return a = a & b; }
+inline M8& operator|=(M8& a, M8 b) { return a = a | b; }
+inline bool any(M8 m) { return _mm256_movemask_ps(m.v) != 0; }
+inline bool all(M8 m) { return _mm256_movemask_ps(m.v) == 0xff; }
+inline bool none(M8 m) { return _mm256_movemask_ps(m.v) == 0; }
+inline int count(M8 m) { return __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(m.v))); }
+
+// ---- F8 arithmetic ----
+inline F8 operator+(F8 a, F8 b) { return _mm256_add_ps(a.v, b.v); }
+inline F8 operator-(F8 a, F8 b) { return _mm256_sub_ps(a.v, b.v); }
+inline F8 operator*(F8 a, F8 b) { return _mm256_mul_ps(a.v, b.v); }
+inline F8 operator/(F8 a, F8 b) { return _mm256_div_ps(a.v, b.v); }
+inline F8 operator-(F8 a) { return _mm256_xor_ps(a.v, _mm256_set1_ps(-0.0f)); }
+inline F8& operator+=(F8& a, F8 b) { return a = a + b; }
+inline F8& operator-=(F8& a, F8 b) { return a = a - b; }
+inline F8& operator*=(F8& a, F8 b) { return a = a * b; }
+inline F8& operator/=(F8& a, F8 b) { return a = a / b; }
+// a*b + c, a*b - c, -(a*b) + c, each rounded once.
+inline F8 fma(F8 a, F8 b, F8 c) { return _mm256_fmadd_ps(a.v, b.v, c.v); }
+inline F8 fms(F8 a, F8 b, F8 c) { return _mm256_fmsub_ps(a.v, b.v, c.v); }
+inline F8 fnma(F8 a, F8 b, F8 c) { return _mm256_fnmadd_ps(a.v, b.v, c.v); }
+inline F8 min(F8 a, F8 b) { return _mm256_min_ps(a.v, b.v); }
+inline F8 max(F8 a, F8 b) { return _mm256_max_ps(a.v, b.v); }
+inline F8 abs(F8 a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v); }
+inline F8 sqrt(F8 a) { return _mm256_sqrt_ps(a.v); }
+inline F8 floor(F8 a) { return _mm256_round_ps(a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+inline F8 ceil(F8 a) { return _mm256_round_ps(a.v, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC); }
+inline F8 trunc(F8 a) { return _mm256_round_ps(a.v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
+// Round half to even.
+inline F8 round(F8 a) { return _mm256_round_ps(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+// 1/a and 1/sqrt(a): estimate refined by one Newton-Raphson step (~23 bits). Vendor-dependent:
+// not for pixel paths.
+inline F8 rcp_nr(F8 a) {
+  const __m256 r = _mm256_rcp_ps(a.v);
+  // r' = r * (2 - a*r)
+  return _mm256_mul_ps(r, _mm256_fnmadd_ps(a.v, r, _mm256_set1_ps(2.0f)));
+}
+inline F8 rsqrt_nr(F8 a) {
+  const __m256 r = _mm256_rsqrt_ps(a.v);
+  // r' = r * (1.5 - 0.5*a*r*r)
+  const __m256 h = _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), a.v), _mm256_mul_ps(r, r));
+  return _mm256_mul_ps(r, _mm256_sub_ps(_mm256_set1_ps(1.5f), h));
+}
+
+// ---- F8 comparisons ----
+inline M8 operator<(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ); }
+inline M8 operator<=(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ); }
+inline M8 operator>(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ); }
+inline M8 operator>=(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ); }
+inline M8 operator==(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ); }
+inline M8 operator!=(F8 a, F8 b) { return _mm256_cmp_ps(a.v, b.v, _CMP_NEQ_UQ); }
+inline M8 is_nan(F8 a) { return _mm256_cmp_ps(a.v, a.v, _CMP_UNORD_Q); }
+// Finite: not NaN and not +-inf.
+inline M8 is_finite(F8 a) {
+  return _mm256_cmp_ps(abs(a).v, _mm256_set1_ps(3.40282347e38f), _CMP_LE_OQ);
+}
+
+// m ? a : b, lane by lane.
+inline F8 select(M8 m, F8 a, F8 b) { return _mm256_blendv_ps(b.v, a.v, m.v); }
+// a where m, else 0.
+inline F8 mask_to_zero(M8 m, F8 a) { return _mm256_and_ps(m.v, a.v); }
+
+// ---- masked memory and gathers ----
+// Lanes outside m read as 0 and touch no memory.
+inline F8 load_masked(const float* p, M8 m) {
+  return _mm256_maskload_ps(p, _mm256_castps_si256(m.v));
+}
+// Only lanes in m are written.
+inline void store_masked(float* p, M8 m, F8 a) {
+  _mm256_maskstore_ps(p, _mm256_castps_si256(m.v), a.v);
+}
+// base[idx[i]] for each lane.
+inline F8 gather(const float* base, I8 idx) { return _mm256_i32gather_ps(base, idx.v, 4); }
+// base[idx[i]] where m, else `otherwise`; lanes outside m touch no memory.
+inline F8 gather_masked(const float* base, I8 idx, M8 m, F8 otherwise) {
+  return _mm256_mask_i32gather_ps(otherwise.v, base, idx.v, m.v, 4);
+}
+
+// ---- horizontal ----
+inline float reduce_add(F8 a) {  // fixed order: ((0+4)+(2+6)) + ((1+5)+(3+7))
+  __m128 s = _mm_add_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
+  s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
+  return _mm_cvtss_f32(s);
+}
+inline float reduce_max(F8 a) {
+  __m128 s = _mm_max_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
+  s = _mm_max_ps(s, _mm_movehl_ps(s, s));
+  s = _mm_max_ss(s, _mm_shuffle_ps(s, s, 1));
+  return _mm_cvtss_f32(s);
+}
+
+// ---- I8 ----
+inline I8 operator+(I8 a, I8 b) { return _mm256_add_epi32(a.v, b.v); }
+inline I8 operator-(I8 a, I8 b) { return _mm256_sub_epi32(a.v, b.v); }
+inline I8 operator*(I8 a, I8 b) { return _mm256_mullo_epi32(a.v, b.v); }  // low 32 bits
+inline I8 operator-(I8 a) { return _mm256_sub_epi32(_mm256_setzero_si256(), a.v); }
+inline I8 operator&(I8 a, I8 b) { return _mm256_and_si256(a.v, b.v); }
+inline I8 operator|(I8 a, I8 b) { return _mm256_or_si256(a.v, b.v); }
+inline I8 operator^(I8 a, I8 b) { return _mm256_xor_si256(a.v, b.v); }
+inline I8 operator~(I8 a) { return _mm256_xor_si256(a.v, _mm256_set1_epi32(-1)); }
+inline I8& operator+=(I8& a, I8 b) { return a = a + b; }
+inline I8& operator-=(I8& a, I8 b) { return a = a - b; }
+// Shift by the same count in every lane; count in [0, 31]. >> is arithmetic, srl is logical.
+inline I8 operator<<(I8 a, int n) { return _mm256_slli_epi32(a.v, n); }
+inline I8 operator>>(I8 a, int n) { return _mm256_srai_epi32(a.v, n); }
+inline I8 srl(I8 a, int n) { return _mm256_srli_epi32(a.v, n); }
+// Per-lane shifts; counts outside [0, 31] give 0 (sll, srl) or the sign fill (sra).
+inline I8 sll(I8 a, I8 n) { return _mm256_sllv_epi32(a.v, n.v); }
+inline I8 srl(I8 a, I8 n) { return _mm256_srlv_epi32(a.v, n.v); }
+inline I8 sra(I8 a, I8 n) { return _mm256_srav_epi32(a.v, n.v); }
+inline M8 operator==(I8 a, I8 b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a.v, b.v)); }
+inline M8 operator!=(I8 a, I8 b) { return !(a == b); }
+inline M8 operator>(I8 a, I8 b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a.v, b.v)); }
+inline M8 operator<(I8 a, I8 b) { return b > a; }
+inline M8 operator>=(I8 a, I8 b) { return !(b > a); }
+inline M8 operator<=(I8 a, I8 b) { return !(a > b); }
+inline I8 min(I8 a, I8 b) { return _mm256_min_epi32(a.v, b.v); }
+inline I8 max(I8 a, I8 b) { return _mm256_max_epi32(a.v, b.v); }
+inline I8 abs(I8 a) { return _mm256_abs_epi32(a.v); }
+inline I8 select(M8 m, I8 a, I8 b) {
+  return _mm256_castps_si256(
+      _mm256_blendv_ps(_mm256_castsi256_ps(b.v), _mm256_castsi256_ps(a.v), m.v));
+}
+inline I8 gather(const int32_t* base, I8 idx) {
+  return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), idx.v, 4);
+}
+inline I8 gather_masked(const int32_t* base, I8 idx, M8 m, I8 otherwise) {
+  return _mm256_mask_i32gather_epi32(otherwise.v, reinterpret_cast<const int*>(base), idx.v,
+                                     _mm256_castps_si256(m.v), 4);
+}
+inline I8 load_masked(const int32_t* p, M8 m) {
+  return _mm256_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castps_si256(m.v));
+}
+inline void store_masked(int32_t* p, M8 m, I8 a) {
+  _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.v), a.v);
+}
+// A mask as integers: -1 where true, 0 where false.
+inline I8 to_i8(M8 m) { return _mm256_castps_si256(m.v); }
+inline M8 to_m8(I8 nonzero) { return !(nonzero == I8::zero()); }
+
+// ---- conversions and bit casts ----
+inline I8 as_int(F8 a) { return _mm256_castps_si256(a.v); }
+inline F8 as_float(I8 a) { return _mm256_castsi256_ps(a.v); }
+inline F8 to_float(I8 a) { return _mm256_cvtepi32_ps(a.v); }
+inline I8 to_int(F8 a) { return _mm256_cvttps_epi32(a.v); }           // truncate
+inline I8 to_int_nearest(F8 a) { return _mm256_cvtps_epi32(a.v); }    // half to even (MXCSR default)
+
+// Eight double lanes (two registers): for triangle setup, where products of 24.8 fixed-point
+// coordinates need up to 50 bits and double is exact below 2^53.
+struct D8 {
+  __m256d lo, hi;  // lanes 0-3, 4-7
+  D8() = default;
+  D8(__m256d l, __m256d h) : lo(l), hi(h) {}
+  D8(double x) : lo(_mm256_set1_pd(x)), hi(_mm256_set1_pd(x)) {}
+  explicit D8(I8 a)
+      : lo(_mm256_cvtepi32_pd(_mm256_castsi256_si128(a.v))),
+        hi(_mm256_cvtepi32_pd(_mm256_extracti128_si256(a.v, 1))) {}
+  explicit D8(F8 a)
+      : lo(_mm256_cvtps_pd(_mm256_castps256_ps128(a.v))),
+        hi(_mm256_cvtps_pd(_mm256_extractf128_ps(a.v, 1))) {}
+  static D8 loadu(const double* p) { return {_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4)}; }
+  void storeu(double* p) const {
+    _mm256_storeu_pd(p, lo);
+    _mm256_storeu_pd(p + 4, hi);
+  }
+  double operator[](int i) const {
+    double t[8];
+    storeu(t);
+    return t[i];
+  }
+};
+
+inline D8 operator+(D8 a, D8 b) { return {_mm256_add_pd(a.lo, b.lo), _mm256_add_pd(a.hi, b.hi)}; }
+inline D8 operator-(D8 a, D8 b) { return {_mm256_sub_pd(a.lo, b.lo), _mm256_sub_pd(a.hi, b.hi)}; }
+inline D8 operator*(D8 a, D8 b) { return {_mm256_mul_pd(a.lo, b.lo), _mm256_mul_pd(a.hi, b.hi)}; }
+inline D8 operator/(D8 a, D8 b) { return {_mm256_div_pd(a.lo, b.lo), _mm256_div_pd(a.hi, b.hi)}; }
+inline D8 operator-(D8 a) { return D8(0.0) - a; }
+inline D8 fma(D8 a, D8 b, D8 c) {
+  return {_mm256_fmadd_pd(a.lo, b.lo, c.lo), _mm256_fmadd_pd(a.hi, b.hi, c.hi)};
+}
+inline D8 min(D8 a, D8 b) { return {_mm256_min_pd(a.lo, b.lo), _mm256_min_pd(a.hi, b.hi)}; }
+inline D8 max(D8 a, D8 b) { return {_mm256_max_pd(a.lo, b.lo), _mm256_max_pd(a.hi, b.hi)}; }
+inline D8 floor(D8 a) {
+  return {_mm256_round_pd(a.lo, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC),
+          _mm256_round_pd(a.hi, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)};
+}
+inline D8 ceil(D8 a) {
+  return {_mm256_round_pd(a.lo, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC),
+          _mm256_round_pd(a.hi, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC)};
+}
+namespace lanes_detail {
+// Packs two 4 x 64-bit compare results into one 8-lane mask.
+inline M8 pack_mask(__m256d lo, __m256d hi) {
+  const __m256i l = _mm256_castpd_si256(lo), h = _mm256_castpd_si256(hi);
+  // Take the low 32 bits of each 64-bit lane, in order.
+  const __m256i idx = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+  const __m256i pl = _mm256_permutevar8x32_epi32(l, idx), ph = _mm256_permutevar8x32_epi32(h, idx);
+  return _mm256_castsi256_ps(_mm256_blend_epi32(pl, ph, 0xf0));
+}
+inline void unpack_mask(M8 m, __m256d& lo, __m256d& hi) {
+  const __m256i i = _mm256_castps_si256(m.v);
+  lo = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(i)));
+  hi = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_extracti128_si256(i, 1)));
+}
+}  // namespace lanes_detail
+inline M8 operator<(D8 a, D8 b) {
+  return lanes_detail::pack_mask(_mm256_cmp_pd(a.lo, b.lo, _CMP_LT_OQ),
+                                 _mm256_cmp_pd(a.hi, b.hi, _CMP_LT_OQ));
+}
+inline M8 operator<=(D8 a, D8 b) {
+  return lanes_detail::pack_mask(_mm256_cmp_pd(a.lo, b.lo, _CMP_LE_OQ),
+                                 _mm256_cmp_pd(a.hi, b.hi, _CMP_LE_OQ));
+}
+inline M8 operator>(D8 a, D8 b) { return b < a; }
+inline M8 operator>=(D8 a, D8 b) { return b <= a; }
+inline M8 operator==(D8 a, D8 b) {
+  return lanes_detail::pack_mask(_mm256_cmp_pd(a.lo, b.lo, _CMP_EQ_OQ),
+                                 _mm256_cmp_pd(a.hi, b.hi, _CMP_EQ_OQ));
+}
+inline D8 select(M8 m, D8 a, D8 b) {
+  __m256d ml, mh;
+  lanes_detail::unpack_mask(m, ml, mh);
+  return {_mm256_blendv_pd(b.lo, a.lo, ml), _mm256_blendv_pd(b.hi, a.hi, mh)};
+}
+// Truncating conversion; values must fit int32 (else INT32_MIN).
+inline I8 to_int(D8 a) {
+  const __m128i l = _mm256_cvttpd_epi32(a.lo), h = _mm256_cvttpd_epi32(a.hi);
+  return _mm256_inserti128_si256(_mm256_castsi128_si256(l), h, 1);
+}
+inline F8 to_float(D8 a) {
+  const __m128 l = _mm256_cvtpd_ps(a.lo), h = _mm256_cvtpd_ps(a.hi);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(l), h, 1);
+}
+
+// ---- floating-point mode ----
+// Sets flush-to-zero and denormals-are-zero for the current thread and restores the caller's
+// MXCSR on destruction (DESIGN.md: render threads run FTZ+DAZ).
+class ScopedFlushDenormals {
+ public:
+  explicit ScopedFlushDenormals(bool enable = true) : saved_(_mm_getcsr()) {
+    if (enable)
+      _mm_setcsr(saved_ | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
+    else
+      _mm_setcsr(saved_ & ~0x8040u);
+  }
+  ~ScopedFlushDenormals() { _mm_setcsr(saved_); }
+  ScopedFlushDenormals(const ScopedFlushDenormals&) = delete;
+  ScopedFlushDenormals& operator=(const ScopedFlushDenormals&) = delete;
+
+ private:
+  unsigned saved_;
+};
+
+inline constexpr const char* kLaneIsa = "avx2";
+
+}  // namespace specula

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
+
+# Test-only code shared by several tests (the oracle rasterizer, the double reference renderer).
+file(GLOB SPECULA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(specula_test_support STATIC ${SPECULA_TEST_SUPPORT})
+target_link_libraries(specula_test_support PUBLIC specula_internal GTest::gtest)
+target_include_directories(specula_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Where the shared Khronos sample models live (tests skip with a message when it is absent).
+target_compile_definitions(specula_test_support PUBLIC
+  SPECULA_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+  $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
+
+# One executable per tests/test_*.cpp, each test case registered with ctest.
+file(GLOB SPECULA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${SPECULA_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
