@@ -7,15 +7,14 @@
 
 #include <glm/glm.hpp>
 
+#include "shading/light.h"
+#include "shading/material.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace specula {
-
-enum class ShadingModel : uint8_t { phong, blinn };
-
-enum class AlphaMode : uint8_t { opaque, mask, blend };  // blend is drawn opaque (DESIGN.md)
 
 // One triangle list with per-vertex attributes. `normals` always has one entry per position
 // (importers compute flat normals when a file has none); `colors` and `uvs` are empty or have one
@@ -29,41 +28,10 @@ struct Mesh {
   uint32_t material = 0;             // index into Scene::materials
 };
 
-// Phong/Blinn parameters (DESIGN.md eq. 4/5). `shininess` is the exponent n of the material's own
-// model: a Blinn exponent is about 4x the Phong exponent that gives the same highlight size.
-struct Material {
-  std::string name;
-  glm::vec3 ka{0.2f};       // ambient reflectance, multiplies Scene::ambient
-  glm::vec3 kd{0.8f};       // diffuse reflectance
-  glm::vec3 ks{0.04f};      // specular reflectance
-  float shininess = 32.0f;  // n in [0, 10000]
-  ShadingModel model = ShadingModel::blinn;
-  glm::vec3 emissive{0.0f};  // linear radiance added to the result
-  bool double_sided = false;  // no culling; the normal flips on back faces
-  AlphaMode alpha_mode = AlphaMode::opaque;
-  float alpha = 1.0f;          // base alpha (glTF baseColorFactor.a)
-  float alpha_cutoff = 0.5f;   // for AlphaMode::mask: fragments with alpha < cutoff are discarded
-};
-
 // A mesh placed in the world.
 struct Instance {
   uint32_t mesh = 0;             // index into Scene::meshes
   glm::mat4 world{1.0f};         // object to world; normals use its inverse-transpose
-};
-
-enum class LightType : uint8_t { point, directional, spot };
-
-// KHR_lights_punctual semantics: point and spot intensity in candela (falloff 1/d^2, with the
-// spec's smooth range window when range > 0), directional in lux.
-struct Light {
-  LightType type = LightType::point;
-  glm::vec3 color{1.0f};       // linear RGB
-  float intensity = 1.0f;      // candela (point, spot) or lux (directional)
-  glm::vec3 position{0.0f};    // world space (point, spot)
-  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, unit, the way the light travels (directional, spot)
-  float range = 0.0f;          // 0: infinite
-  float inner_cone = 0.0f;     // radians, spot only
-  float outer_cone = 0.7853982f;  // radians, spot only
 };
 
 struct Camera {
