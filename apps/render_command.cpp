@@ -1,0 +1,197 @@
+// `specula render [SCENE] -o FILE`: renders a built-in scene or a glTF file to PNG (8-bit sRGB)
+// or EXR (linear float) through raster/pipeline.h, and prints the file written and the time
+// split. Options follow DESIGN.md "Command line conventions".
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apps/command.h"
+#include "apps/image_output.h"
+#include "raster/pipeline.h"
+#include "scene/builtin_scenes.h"
+
+namespace specula::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene = "default";
+  std::string output;
+  int width = 1280, height = 720;
+  std::string model;  // "" = the materials'
+  std::string cosn = "exact";
+  double tolerance = 1.0;
+  double shininess = 0.0;
+  bool has_shininess = false;  // --shininess given
+  int camera = -1;
+  int scene_index = -1;
+  int threads = 1;
+  int ssaa = 1;
+  double exposure = 1.0;
+  bool info = false;
+  bool stats = false;
+};
+
+Scene load_scene(const RenderArgs& a) {
+  if (is_builtin_scene_name(a.scene)) {
+    try {
+      return builtin_scene(a.scene);
+    } catch (const std::invalid_argument& e) {
+      throw Failure(e.what());
+    }
+  }
+  throw Failure("scene '" + a.scene +
+                "': not a built-in scene, and glTF import is not part of this build yet (" +
+                builtin_scene_help() + ")");
+}
+
+RenderOptions to_options(const RenderArgs& a) {
+  RenderOptions o;
+  o.width = a.width;
+  o.height = a.height;
+  o.ssaa = a.ssaa;
+  o.threads = a.threads;
+  o.camera = a.camera;
+  o.cosn = a.cosn;
+  o.tolerance = a.tolerance;
+  o.exposure = static_cast<float>(a.exposure);
+  if (!a.model.empty()) {
+    o.overrides.has_model = true;
+    if (a.model == "phong") o.overrides.model = ShadingModel::phong;
+    else if (a.model == "blinn") o.overrides.model = ShadingModel::blinn;
+    else throw Failure("--model '" + a.model + "': use phong or blinn");
+  }
+  if (a.has_shininess) {
+    o.overrides.has_shininess = true;
+    o.overrides.shininess = static_cast<float>(a.shininess);
+  }
+  return o;
+}
+
+void print_choices(const std::vector<MaterialChoice>& choices) {
+  for (const MaterialChoice& c : choices)
+    std::printf("  material '%s': cosn %s, n = %g, bound %.3g (<= %.3g levels)\n",
+                c.material.c_str(), c.method.c_str(), c.n, c.bound, c.bound_levels);
+}
+
+void run_render(const RenderArgs& a) {
+  if (a.scene_index != -1 && is_builtin_scene_name(a.scene))
+    throw Failure("--scene selects a scene inside a glTF file; built-in scene '" + a.scene +
+                  "' has only one");
+  Scene scene = load_scene(a);
+  const RenderOptions options = to_options(a);
+  try {
+    validate_render_options(scene, options);
+  } catch (const std::invalid_argument& e) {
+    throw Failure(e.what());
+  }
+  if (a.info) {
+    std::printf("scene '%s': %zu meshes, %zu instances, %llu triangles, %zu materials, %zu lights, "
+                "%zu cameras\n",
+                a.scene.c_str(), scene.meshes.size(), scene.instances.size(),
+                static_cast<unsigned long long>(triangle_count(scene)), scene.materials.size(),
+                scene.lights.size(), scene.cameras.size());
+    print_choices(choose_cosn_methods(scene, options));
+    return;
+  }
+  if (a.output.empty()) throw Failure("no output file: give -o FILE (.png or .exr)");
+  const std::filesystem::path out(a.output);
+  const ImageFormat format = image_format_for(out);
+  check_output_path(out);
+
+  raster::Target target;
+  std::vector<uint8_t> rgba8;
+  std::vector<float> rgba32f;
+  const size_t pixels = static_cast<size_t>(options.width) * options.height;
+  if (format == ImageFormat::png_srgb8) {
+    rgba8.assign(pixels * 4, 0);
+    target.format = raster::Target::Format::rgba8_srgb;
+    target.pixels = rgba8.data();
+    target.row_stride_bytes = static_cast<size_t>(options.width) * 4;
+  } else {
+    rgba32f.assign(pixels * 4, 0.0f);
+    target.format = raster::Target::Format::rgba32f_linear;
+    target.pixels = rgba32f.data();
+    target.row_stride_bytes = static_cast<size_t>(options.width) * 4 * sizeof(float);
+  }
+  RenderResult r;
+  try {
+    r = render_scene(scene, options, target);
+  } catch (const std::invalid_argument& e) {
+    throw Failure(e.what());
+  }
+  if (r.stats.triangles_invalid > 0)
+    std::fprintf(stderr, "specula: warning: %llu triangles dropped (bad indices or positions)\n",
+                 static_cast<unsigned long long>(r.stats.triangles_invalid));
+  if (format == ImageFormat::png_srgb8)
+    write_png_srgb8(out, options.width, options.height, rgba8.data());
+  else
+    write_exr_linear(out, options.width, options.height, rgba32f.data());
+
+  std::error_code ec;
+  const std::filesystem::path shown = std::filesystem::absolute(out, ec);
+  std::printf("wrote %s (%dx%d, ssaa %d, %d thread%s)\n", (ec ? out : shown).c_str(), options.width,
+              options.height, options.ssaa, options.threads, options.threads == 1 ? "" : "s");
+  const raster::FrameStats& s = r.stats;
+  const double setup = r.vertex_seconds + s.setup_seconds;
+  std::printf("time: setup %.2f ms (vertices %.2f, triangles %.2f), raster %.2f ms, shading %.2f ms, "
+              "resolve %.2f ms; total %.2f ms%s\n",
+              setup * 1e3, r.vertex_seconds * 1e3, s.setup_seconds * 1e3, s.raster_seconds * 1e3,
+              s.shade_seconds * 1e3, s.resolve_seconds * 1e3, r.wall_seconds * 1e3,
+              options.threads > 1 ? " (stage times summed over threads)" : "");
+  if (a.cosn == "auto" || a.stats) print_choices(r.materials);
+  if (a.stats) {
+    const double overdraw =
+        s.samples_shaded ? static_cast<double>(s.samples_depth_passed) / s.samples_shaded : 0.0;
+    std::printf("triangles: %llu in, %llu culled, %llu clipped, %llu rasterized, %llu invalid\n",
+                static_cast<unsigned long long>(s.triangles_in),
+                static_cast<unsigned long long>(s.triangles_culled),
+                static_cast<unsigned long long>(s.triangles_clipped),
+                static_cast<unsigned long long>(s.triangles_rasterized),
+                static_cast<unsigned long long>(s.triangles_invalid));
+    std::printf("samples: %llu shaded, %llu passed depth, overdraw %.3f\n",
+                static_cast<unsigned long long>(s.samples_shaded),
+                static_cast<unsigned long long>(s.samples_depth_passed), overdraw);
+  }
+}
+
+void setup_render(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a built-in scene or a glTF file to PNG (8-bit sRGB) or EXR (linear float)");
+  cmd->footer(builtin_scene_help() +
+              ".\nExponents n are the material's own model's: a Blinn n is about 4x the Phong n "
+              "of the same highlight size.");
+  cmd->add_option("scene", args->scene, "default | large | sphere:N[:LIGHTS] | FILE.gltf/.glb")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "output image: .png (8-bit sRGB) or .exr (linear)");
+  cmd->add_option("--width", args->width, "image width in pixels (1..16384)")->capture_default_str();
+  cmd->add_option("--height", args->height, "image height in pixels (1..16384)")->capture_default_str();
+  cmd->add_option("--model", args->model, "phong | blinn: override every material's model");
+  cmd->add_option("--cosn", args->cosn, "cos^n method: exact, auto, or a method name")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance, "8-bit levels allowed by --cosn auto")
+      ->capture_default_str();
+  CLI::Option* shininess = cmd->add_option("--shininess", args->shininess,
+                                           "override every material's exponent n (0..10000)");
+  cmd->add_option("--camera", args->camera, "camera index in the scene (default: the first)");
+  cmd->add_option("--scene", args->scene_index, "scene index in a glTF file (default: its own)");
+  cmd->add_option("--threads", args->threads, "render threads (the image does not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--ssaa", args->ssaa, "supersampling: 1, 2 or 4 (n x n samples per pixel)")
+      ->capture_default_str();
+  cmd->add_option("--exposure", args->exposure, "multiplies every light")->capture_default_str();
+  cmd->add_flag("--info", args->info, "describe the scene and the cos^n choices; render nothing");
+  cmd->add_flag("--stats", args->stats, "print triangle and sample counts");
+  cmd->callback([args, shininess] {
+    args->has_shininess = shininess->count() > 0;
+    run_render(*args);
+  });
+}
+
+const CommandRegistration registration(10, setup_render);
+
+}  // namespace
+}  // namespace specula::cli

@@ -1,0 +1,383 @@
+// Scene -> frame: camera, vertex transform, draws, materials and their cos^n methods, the
+// Phong/Blinn shader adapter, threads. See raster/pipeline.h.
+#include "raster/pipeline.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "shading/cosn/cosn.h"
+#include "shading/lanes.h"
+#include "shading/phong_blinn.h"
+#include "shading/shading_light.h"
+
+namespace specula {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Varying layout per vertex (floats): world position, world normal, then RGBA vertex colour
+// when any mesh of the scene has colours.
+constexpr int kPosition = 0, kNormal = 3, kColor = 6;
+
+bool scene_has_vertex_colors(const Scene& scene) {
+  for (const Instance& inst : scene.instances)
+    if (!scene.meshes[inst.mesh].colors.empty()) return true;
+  return false;
+}
+
+std::string material_label(const Scene& scene, size_t index) {
+  const std::string& name = scene.materials[index].name;
+  return name.empty() ? "material " + std::to_string(index) : name;
+}
+
+// Distance (m) from p to the axis-aligned box [lo, hi]; 0 inside.
+float distance_to_box(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
+  const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
+  return glm::length(d);
+}
+
+struct InstanceBounds {
+  glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
+};
+
+std::vector<InstanceBounds> instance_bounds(const Scene& scene) {
+  std::vector<InstanceBounds> out(scene.instances.size());
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& inst = scene.instances[i];
+    for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
+      const glm::vec3 w = glm::vec3(inst.world * glm::vec4(p, 1.0f));
+      out[i].lo = glm::min(out[i].lo, w);
+      out[i].hi = glm::max(out[i].hi, w);
+    }
+  }
+  return out;
+}
+
+std::vector<ShadingLight> prepare_lights(const Scene& scene, const RenderOptions& options) {
+  std::vector<ShadingLight> lights;
+  for (const Light& l : scene.lights) lights.push_back(prepare_light(l, scene.exposure * options.exposure));
+  return lights;
+}
+
+// Per material: max over channels of Σi ks·IPi, IPi at the material's nearest geometry to light i
+// (DESIGN.md: an error e in S moves a linear channel by at most e times this).
+std::vector<double> specular_scale_per_material(const Scene& scene,
+                                                const std::vector<ShadingLight>& lights) {
+  const std::vector<InstanceBounds> bounds = instance_bounds(scene);
+  std::vector<double> scale(scene.materials.size(), 0.0);
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    glm::dvec3 sum(0.0);
+    for (const ShadingLight& light : lights) {
+      float nearest = std::numeric_limits<float>::infinity();
+      for (size_t i = 0; i < scene.instances.size(); ++i) {
+        if (scene.meshes[scene.instances[i].mesh].material != m) continue;
+        nearest = std::min(nearest, distance_to_box(light.position, bounds[i].lo, bounds[i].hi));
+      }
+      if (nearest == std::numeric_limits<float>::infinity()) continue;  // material unused
+      const double ip = max_irradiance(light, nearest);
+      sum += glm::dvec3(scene.materials[m].ks) * ip;
+    }
+    scale[m] = std::max({sum.x, sum.y, sum.z});
+  }
+  return scale;
+}
+
+constexpr double kLevelsPerLinearUnit = 255.0 * 12.92;  // steepest slope of the sRGB curve
+
+std::vector<const cosn::Method*> methods_by_cost() {
+  std::vector<const cosn::Method*> v(cosn::all_methods().begin(), cosn::all_methods().end());
+  std::stable_sort(v.begin(), v.end(), [](const cosn::Method* a, const cosn::Method* b) {
+    return a->nominal_ns < b->nominal_ns;
+  });
+  return v;
+}
+
+struct ChosenMethods {
+  std::vector<MaterialChoice> choices;
+  std::vector<const cosn::Method*> methods;  // per material
+};
+
+ChosenMethods choose_methods(const Scene& scene, const RenderOptions& options,
+                             const std::vector<ShadingLight>& lights) {
+  ChosenMethods out;
+  const std::vector<double> scale = specular_scale_per_material(scene, lights);
+  const bool automatic = options.cosn == "auto";
+  const cosn::Method* named = automatic ? nullptr : cosn::find_method(options.cosn);
+  const std::vector<const cosn::Method*> candidates =
+      automatic ? methods_by_cost() : std::vector<const cosn::Method*>{};
+  const cosn::Method* exact = cosn::find_method("exact");
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    const double n = effective_shininess(scene.materials[m], options.overrides);
+    const cosn::Method* pick = named;
+    if (automatic) {
+      pick = exact;  // fallback: nothing cheaper is certified
+      for (const cosn::Method* c : candidates) {
+        if (c->prepare(n).bound * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
+          pick = c;
+          break;
+        }
+      }
+    }
+    const double bound = pick->prepare(n).bound;
+    out.methods.push_back(pick);
+    out.choices.push_back({material_label(scene, m), std::string(pick->name), n, bound,
+                           bound * scale[m] * kLevelsPerLinearUnit});
+  }
+  return out;
+}
+
+// What the shader needs per draw (one draw per instance).
+struct DrawShading {
+  uint32_t material = 0;
+  bool flip_back_normals = false;  // double-sided: shade the back face with -N
+  bool discard_by_alpha = false;   // MASK with vertex colours: alpha varies per pixel
+  float alpha = 1.0f, alpha_cutoff = 0.5f;
+};
+
+// The adapter between the rasterizer's PixelBatch and shade_phong_blinn.
+class SceneShader {
+ public:
+  std::vector<ShadingMaterial> materials;
+  std::vector<DrawShading> draws;
+  std::vector<ShadingLight> lights;
+  Viewer viewer;
+  bool has_colors = false;
+
+  void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
+    const DrawShading& d = draws[b.draw];
+    SurfaceLanes s;
+    for (int i = 0; i < 3; ++i) {
+      s.position[i] = b.varying[kPosition + i];
+      s.normal[i] = b.varying[kNormal + i];
+    }
+    if (d.flip_back_normals) {
+      for (F8& c : s.normal) c = select(b.front_facing, c, -c);
+    }
+    if (has_colors) {
+      for (int i = 0; i < 3; ++i) s.color[i] = b.varying[kColor + i];
+    }
+    shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
+  }
+
+  M8 discard(const raster::PixelBatch& b) const {
+    const DrawShading& d = draws[b.draw];
+    if (!d.discard_by_alpha) return M8(false);
+    return F8(d.alpha) * b.varying[kColor + 3] < F8(d.alpha_cutoff);
+  }
+};
+
+struct CameraSetup {
+  glm::mat4 view_projection{1.0f};
+  bool far_plane = true;
+  Viewer viewer;
+};
+
+CameraSetup camera_setup(const Scene& scene, const RenderOptions& options) {
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  if (scene.cameras.empty())
+    throw std::invalid_argument("the scene has no camera (framing camera not available yet)");
+  const Camera& cam = scene.cameras[options.camera < 0 ? 0 : options.camera];
+  CameraSetup out;
+  glm::mat4 projection;
+  if (cam.type == Camera::Type::perspective) {
+    if (cam.zfar > cam.znear) {
+      projection = glm::perspective(cam.yfov, aspect, cam.znear, cam.zfar);
+    } else {
+      projection = glm::infinitePerspective(cam.yfov, aspect, cam.znear);
+      out.far_plane = false;
+    }
+  } else {
+    const float zfar = cam.zfar > cam.znear ? cam.zfar : cam.znear + 1e6f;
+    projection = glm::ortho(-cam.xmag, cam.xmag, -cam.ymag, cam.ymag, cam.znear, zfar);
+  }
+  out.view_projection = projection * glm::inverse(cam.world);
+  out.viewer.position = glm::vec3(cam.world[3]);
+  out.viewer.orthographic = cam.type == Camera::Type::orthographic;
+  out.viewer.to_viewer = glm::normalize(glm::vec3(cam.world[2]));
+  return out;
+}
+
+// Clip-space positions and varyings of one instance.
+struct InstanceVertices {
+  std::vector<glm::vec4> clip;
+  std::vector<float> varyings;
+};
+
+void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& view_projection,
+                        int num_varyings, InstanceVertices& out) {
+  const glm::mat4 clip_from_object = view_projection * world;
+  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
+  const size_t count = mesh.positions.size();
+  out.clip.resize(count);
+  out.varyings.resize(count * num_varyings);
+  for (size_t v = 0; v < count; ++v) {
+    const glm::vec4 p(mesh.positions[v], 1.0f);
+    out.clip[v] = clip_from_object * p;
+    float* o = &out.varyings[v * num_varyings];
+    const glm::vec3 w = glm::vec3(world * p);
+    const glm::vec3 n = normal_matrix * mesh.normals[v];
+    o[kPosition + 0] = w.x, o[kPosition + 1] = w.y, o[kPosition + 2] = w.z;
+    o[kNormal + 0] = n.x, o[kNormal + 1] = n.y, o[kNormal + 2] = n.z;
+    if (num_varyings > kColor) {
+      const glm::vec4 c = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
+      o[kColor + 0] = c.r, o[kColor + 1] = c.g, o[kColor + 2] = c.b, o[kColor + 3] = c.a;
+    }
+  }
+}
+
+}  // namespace
+
+void validate_render_options(const Scene& scene, const RenderOptions& o) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (o.width < 1 || o.width > raster::kMaxViewport)
+    fail("width " + std::to_string(o.width) + " is outside 1.." + std::to_string(raster::kMaxViewport));
+  if (o.height < 1 || o.height > raster::kMaxViewport)
+    fail("height " + std::to_string(o.height) + " is outside 1.." + std::to_string(raster::kMaxViewport));
+  if (o.ssaa != 1 && o.ssaa != 2 && o.ssaa != 4)
+    fail("ssaa " + std::to_string(o.ssaa) + " is not 1, 2 or 4");
+  if (static_cast<int64_t>(o.width) * o.ssaa > raster::kMaxViewport ||
+      static_cast<int64_t>(o.height) * o.ssaa > raster::kMaxViewport)
+    fail("width and height times ssaa " + std::to_string(o.ssaa) + " exceed " +
+         std::to_string(raster::kMaxViewport) + " samples per side");
+  if (o.threads < 1 || o.threads > 1024)
+    fail("threads " + std::to_string(o.threads) + " is outside 1..1024");
+  if (o.camera >= static_cast<int>(scene.cameras.size()) || o.camera < -1)
+    fail("camera " + std::to_string(o.camera) + " does not exist (the scene has " +
+         std::to_string(scene.cameras.size()) + " camera(s), numbered from 0)");
+  if (o.cosn != "auto" && !cosn::find_method(o.cosn)) {
+    std::string names;
+    for (const cosn::Method* m : cosn::all_methods()) names += (names.empty() ? "" : ", ") + std::string(m->name);
+    fail("unknown cos^n method '" + o.cosn + "' (methods: auto, " + names + ")");
+  }
+  if (o.cosn == "auto" && !cosn::find_method("exact"))
+    fail("--cosn auto needs the 'exact' method, which this build lacks");
+  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance))
+    fail("tolerance " + std::to_string(o.tolerance) + " must be a positive number of levels");
+  if (!(o.exposure >= 0.0f) || !std::isfinite(o.exposure))
+    fail("exposure " + std::to_string(o.exposure) + " must be a finite number >= 0");
+  if (o.overrides.has_shininess &&
+      (!(o.overrides.shininess >= 0.0f) || !(o.overrides.shininess <= 10000.0f)))
+    fail("shininess " + std::to_string(o.overrides.shininess) + " is outside [0, 10000]");
+}
+
+std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const RenderOptions& options) {
+  validate_render_options(scene, options);
+  return choose_methods(scene, options, prepare_lights(scene, options)).choices;
+}
+
+RenderResult render_scene(const Scene& scene, const RenderOptions& options,
+                          const raster::Target& target) {
+  const Clock::time_point start = Clock::now();
+  validate_render_options(scene, options);
+  RenderResult result;
+  result.width = options.width;
+  result.height = options.height;
+
+  // Render threads (this one included) run FTZ+DAZ (DESIGN.md floating-point mode).
+  ScopedFlushDenormals ftz;
+  const CameraSetup camera = camera_setup(scene, options);
+
+  SceneShader shader;
+  shader.lights = prepare_lights(scene, options);
+  shader.viewer = camera.viewer;
+  shader.has_colors = scene_has_vertex_colors(scene);
+  const ChosenMethods chosen = choose_methods(scene, options, shader.lights);
+  result.materials = chosen.choices;
+  const glm::vec3 ambient = scene.ambient;
+  for (size_t m = 0; m < scene.materials.size(); ++m)
+    shader.materials.push_back(
+        prepare_material(scene.materials[m], ambient, options.overrides, *chosen.methods[m]));
+
+  raster::FrameDesc desc;
+  desc.width = options.width;
+  desc.height = options.height;
+  desc.ssaa = options.ssaa;
+  desc.num_varyings = shader.has_colors ? kColor + 4 : kColor;
+  desc.far_plane = camera.far_plane;
+  desc.background = options.background;
+  raster::Frame frame(desc);
+
+  const Clock::time_point vertex_start = Clock::now();
+  std::vector<InstanceVertices> vertices(scene.instances.size());
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& inst = scene.instances[i];
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    if (mesh.material >= scene.materials.size())
+      throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " names material " +
+                                  std::to_string(mesh.material) + ", which does not exist");
+    const Material& mat = scene.materials[mesh.material];
+    DrawShading d;
+    d.material = mesh.material;
+    d.flip_back_normals = mat.double_sided;
+    d.alpha = mat.alpha;
+    d.alpha_cutoff = mat.alpha_cutoff;
+    const bool mask = mat.alpha_mode == AlphaMode::mask;
+    if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
+    d.discard_by_alpha = mask && !mesh.colors.empty();
+    transform_instance(mesh, inst.world, camera.view_projection, desc.num_varyings, vertices[i]);
+    raster::DrawInput draw;
+    draw.positions = vertices[i].clip;
+    draw.varyings = vertices[i].varyings;
+    draw.indices = mesh.indices;
+    draw.cull = mat.double_sided ? raster::CullMode::none : raster::CullMode::back;
+    draw.front_ccw = glm::determinant(glm::mat3(inst.world)) >= 0.0f;
+    draw.draw_id = static_cast<uint32_t>(shader.draws.size());
+    draw.needs_discard = d.discard_by_alpha;
+    shader.draws.push_back(d);
+    frame.add_draw(draw);
+  }
+  result.vertex_seconds = seconds_since(vertex_start);
+  frame.prepare();
+  vertices.clear();
+
+  const int tiles = frame.num_tiles();
+  const int threads = std::min(options.threads, std::max(tiles, 1));
+  if (threads <= 1) {
+    frame.render(shader, target);
+  } else {
+    // Tiles are independent (per-tile state only), so the bytes do not depend on which thread
+    // takes which tile.
+    std::atomic<int> next{0};
+    std::vector<raster::TileWorker> workers(threads);
+    const auto run = [&](raster::TileWorker& worker) {
+      ScopedFlushDenormals thread_ftz;
+      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
+        frame.render_tiles(shader, target, t, t + 1, worker);
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(run, std::ref(workers[i]));
+    run(workers[0]);
+    for (std::thread& t : pool) t.join();
+    for (const raster::TileWorker& w : workers) frame.merge_stats(w.stats());
+  }
+  result.stats = frame.stats();
+  result.wall_seconds = seconds_since(start);
+  return result;
+}
+
+Rgba8Image render_rgba8(const Scene& scene, const RenderOptions& options) {
+  validate_render_options(scene, options);
+  Rgba8Image image;
+  image.width = options.width;
+  image.height = options.height;
+  image.pixels.assign(static_cast<size_t>(options.width) * options.height * 4, 0);
+  raster::Target target;
+  target.format = raster::Target::Format::rgba8_srgb;
+  target.pixels = image.pixels.data();
+  target.row_stride_bytes = static_cast<size_t>(options.width) * 4;
+  image.result = render_scene(scene, options, target);
+  return image;
+}
+
+}  // namespace specula

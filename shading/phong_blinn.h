@@ -1,0 +1,147 @@
+// Phong and Blinn shading of eight samples at once (DESIGN.md "The shading model").
+//
+// Source: Bui Tuong Phong, "Illumination for Computer Generated Pictures", CACM 18(6), 1975
+// (eq. 2, 4) and James F. Blinn, "Models of Light Reflection for Computer Synthesized Pictures",
+// SIGGRAPH 1977 (the half vector, eq. 3, 5):
+//
+//     I = Ia·ka + Σi IPi·( kd·max(N·Li, 0) + ks·S_i ) + emissive
+//     Phong: S_i = cosn(Ri·V, n) with Ri·V = 2(N·Li)(N·V) − Li·V     (no R vector needed)
+//     Blinn: S_i = cosn(N·Hi, n) with N·Hi = (N·Li + N·V) / |Li + V|
+//     S_i = 0 where N·Li <= 0; ka and kd are multiplied by the vertex colour.
+//
+// Guards (all lanes get a defined, finite colour; tests/test_shading_guards.cpp):
+//  - a normal of squared length <= kGuardLength2 (or NaN) is replaced by V (the surface faces
+//    the viewer);
+//  - a light at the shaded point (d^2 <= kGuardLength2) gives L = 0: no diffuse, no specular;
+//  - L = −V gives H = 0: N·H = 0, no Blinn highlight;
+//  - the eye at the shaded point gives V = 0;
+//  - any non-finite channel that remains (absurd inputs) is written as 0.
+// The double-precision reference (tests/support/reference_renderer.cpp) follows the same rules.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <span>
+
+#include "shading/cosn/cosn.h"
+#include "shading/lanes.h"
+#include "shading/shading_light.h"
+#include "shading/shading_material.h"
+
+namespace specula {
+
+// Squared lengths (m^2) at or below this are treated as zero vectors.
+inline constexpr float kGuardLength2 = 1e-20f;
+
+// Where the viewer is: a point (perspective camera) or a direction (orthographic camera).
+struct Viewer {
+  glm::vec3 position{0.0f};                  // world space, perspective
+  bool orthographic = false;
+  glm::vec3 to_viewer{0.0f, 0.0f, 1.0f};     // unit, world space, orthographic
+};
+
+// Eight samples of a surface, world space.
+struct SurfaceLanes {
+  F8 position[3];
+  F8 normal[3];                   // interpolated; any length (renormalised here)
+  F8 color[3] = {1.0f, 1.0f, 1.0f};  // vertex colour, linear; 1 when the mesh has none
+};
+
+namespace shading_detail {
+
+struct Vec8 {
+  F8 x, y, z;
+};
+inline F8 dot(const Vec8& a, const Vec8& b) { return fma(a.x, b.x, fma(a.y, b.y, a.z * b.z)); }
+// 1/sqrt(len2), or 0 where len2 <= kGuardLength2 (or NaN). Exact sqrt and division: no
+// approximate rsqrt on a pixel path (DESIGN.md determinism).
+inline F8 inverse_length(F8 len2) {
+  const M8 ok = len2 > F8(kGuardLength2);
+  return mask_to_zero(ok, F8(1.0f) / sqrt(select(ok, len2, F8(1.0f))));
+}
+
+template <ShadingModel kModel>
+inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> lights,
+                        const Viewer& viewer, const SurfaceLanes& s, F8 rgb[3]) {
+  // V: towards the viewer.
+  Vec8 v;
+  if (viewer.orthographic) {
+    v = {F8(viewer.to_viewer.x), F8(viewer.to_viewer.y), F8(viewer.to_viewer.z)};
+  } else {
+    const glm::vec3 eye = viewer.position;
+    v = {F8(eye.x) - s.position[0], F8(eye.y) - s.position[1], F8(eye.z) - s.position[2]};
+    const F8 inv_v = inverse_length(dot(v, v));
+    v = {v.x * inv_v, v.y * inv_v, v.z * inv_v};
+  }
+  // N: renormalised, or V where it has no length.
+  Vec8 n{s.normal[0], s.normal[1], s.normal[2]};
+  const F8 n2 = dot(n, n);
+  const M8 n_ok = n2 > F8(kGuardLength2);
+  const F8 inv_n = F8(1.0f) / sqrt(select(n_ok, n2, F8(1.0f)));
+  n = {select(n_ok, n.x * inv_n, v.x), select(n_ok, n.y * inv_n, v.y),
+       select(n_ok, n.z * inv_n, v.z)};
+  const F8 ndv = dot(n, v);
+
+  F8 diffuse[3] = {F8::zero(), F8::zero(), F8::zero()};   // Σ IP·max(N·L, 0)
+  F8 specular[3] = {F8::zero(), F8::zero(), F8::zero()};  // Σ IP·S
+  for (const ShadingLight& light : lights) {
+    Vec8 l;
+    F8 attenuation;
+    if (light.type == LightType::directional) {
+      l = {F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)};
+      attenuation = F8(1.0f);
+    } else {
+      l = {F8(light.position.x) - s.position[0], F8(light.position.y) - s.position[1],
+           F8(light.position.z) - s.position[2]};
+      const F8 d2 = dot(l, l);
+      const F8 inv_d = inverse_length(d2);
+      l = {l.x * inv_d, l.y * inv_d, l.z * inv_d};
+      attenuation = inv_d * inv_d;  // 1/d^2, 0 for a light at the point
+      if (light.inv_range4 > 0.0f) {
+        const F8 window = F8(1.0f) - d2 * d2 * F8(light.inv_range4);
+        attenuation *= min(max(window, F8::zero()), F8(1.0f));
+      }
+      if (light.type == LightType::spot) {
+        const F8 cos_angle =
+            dot(l, Vec8{F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)});
+        F8 cone = fma(cos_angle, F8(light.cone_scale), F8(light.cone_offset));
+        cone = min(max(cone, F8::zero()), F8(1.0f));
+        attenuation *= cone * cone;
+      }
+    }
+    const F8 ndl = dot(n, l);
+    const M8 lit = ndl > F8::zero();
+    if (none(lit)) continue;
+    F8 x;
+    if constexpr (kModel == ShadingModel::phong) {
+      x = fms(F8(2.0f) * ndl, ndv, dot(l, v));  // R·V
+    } else {
+      const Vec8 h{l.x + v.x, l.y + v.y, l.z + v.z};
+      x = (ndl + ndv) * inverse_length(dot(h, h));  // N·H, 0 where H = 0
+    }
+    const F8 spec = mask_to_zero(lit, cosn::eval(m.cosn, x)) * attenuation;
+    const F8 diff = mask_to_zero(lit, ndl) * attenuation;
+    for (int c = 0; c < 3; ++c) {
+      diffuse[c] = fma(F8(light.radiance[c]), diff, diffuse[c]);
+      specular[c] = fma(F8(light.radiance[c]), spec, specular[c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    const F8 body = fma(F8(m.kd[c]), diffuse[c], F8(m.ambient[c]));
+    const F8 value = fma(s.color[c], body, fma(F8(m.ks[c]), specular[c], F8(m.emissive[c])));
+    rgb[c] = mask_to_zero(is_finite(value), value);
+  }
+}
+
+}  // namespace shading_detail
+
+// Linear RGB of eight samples lit by `lights`, seen by `viewer` (world space).
+inline void shade_phong_blinn(const ShadingMaterial& m, std::span<const ShadingLight> lights,
+                              const Viewer& viewer, const SurfaceLanes& s, F8 rgb[3]) {
+  if (m.model == ShadingModel::phong)
+    shading_detail::shade_lanes<ShadingModel::phong>(m, lights, viewer, s, rgb);
+  else
+    shading_detail::shade_lanes<ShadingModel::blinn>(m, lights, viewer, s, rgb);
+}
+
+}  // namespace specula

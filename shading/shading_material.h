@@ -1,0 +1,38 @@
+// Per-frame form of a material: what the eight-lane shader (shading/phong_blinn.h) reads for one
+// draw. Built once per material per frame, after the command line's overrides.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "shading/cosn/cosn.h"
+#include "shading/material.h"
+
+namespace specula {
+
+struct ShadingMaterial {
+  ShadingModel model = ShadingModel::blinn;
+  glm::vec3 ambient{0.0f};   // Ia * ka, linear RGB (multiplied by the vertex colour per pixel)
+  glm::vec3 kd{0.8f};        // diffuse reflectance (multiplied by the vertex colour per pixel)
+  glm::vec3 ks{0.04f};       // specular reflectance
+  glm::vec3 emissive{0.0f};  // added as is
+  bool double_sided = false;
+  cosn::Prepared cosn;       // cos^n method prepared for this material's exponent
+};
+
+// Overrides from the command line / RenderOptions; unset fields keep the material's values.
+struct MaterialOverrides {
+  bool has_model = false;
+  ShadingModel model = ShadingModel::blinn;
+  bool has_shininess = false;
+  float shininess = 32.0f;
+};
+
+// The exponent the material is shaded with after overrides, clamped to [0, 10000] (DESIGN.md).
+float effective_shininess(const Material& m, const MaterialOverrides& o);
+ShadingModel effective_model(const Material& m, const MaterialOverrides& o);
+
+// `ambient_light` is the scene's Ia; `method` is the cos^n method for this material.
+ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
+                                 const MaterialOverrides& o, const cosn::Method& method);
+
+}  // namespace specula
