@@ -11,6 +11,9 @@ find_path(SLEEF_INCLUDE_DIR sleef.h)
 file(GLOB SPECULA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(specula_cli ${SPECULA_APP_SOURCES})
 set_target_properties(specula_cli PROPERTIES OUTPUT_NAME specula)
+# The CPU check must run on CPUs without AVX.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpu_guard.cpp
+                            PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
 target_link_libraries(specula_cli PRIVATE specula_internal PkgConfig::OIIO CLI11::CLI11
                                           benchmark::benchmark)
 if(SLEEF_LIBRARY AND SLEEF_INCLUDE_DIR)

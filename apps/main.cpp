@@ -24,13 +24,7 @@ CommandRegistration::CommandRegistration(int order, CommandSetup setup) {
 
 int main(int argc, char** argv) {
   using namespace specula::cli;
-  // Before anything that may execute AVX2 code (this file and cpu_support.cpp are safe).
-  if (!specula::cpu_supports_lanes()) {
-    std::fprintf(stderr,
-                 "specula: unsupported CPU: this build needs AVX2 and FMA; rebuild with "
-                 "-DSPECULA_SIMD=scalar\n");
-    return kExitUsage;
-  }
+  // The CPU was checked before static initialisation (cpu_guard.cpp).
   CLI::App app{"specula: a CPU rasterizer with eight-wide Phong/Blinn shading and a library of "
                "fast cos^n approximations measured against exact pow"};
   app.require_subcommand(1);

@@ -8,6 +8,7 @@ packages=(
   libglm-dev libtinygltf-dev libopenimageio-dev libcli11-dev
   libbenchmark-dev libgtest-dev libsleef-dev
   python3 python3-numpy python3-matplotlib
+  qemu-user  # emulates a CPU without AVX2 for tests/test_cpu_guard.cpp
 )
 
 missing=()
