@@ -177,18 +177,14 @@ class SceneShader {
   }
 };
 
-struct CameraSetup {
-  glm::mat4 view_projection{1.0f};
-  bool far_plane = true;
-  Viewer viewer;
-};
+}  // namespace
 
-CameraSetup camera_setup(const Scene& scene, const RenderOptions& options) {
+FrameCamera frame_camera(const Scene& scene, const RenderOptions& options) {
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
   if (scene.cameras.empty())
     throw std::invalid_argument("the scene has no camera (framing camera not available yet)");
   const Camera& cam = scene.cameras[options.camera < 0 ? 0 : options.camera];
-  CameraSetup out;
+  FrameCamera out;
   glm::mat4 projection;
   if (cam.type == Camera::Type::perspective) {
     if (cam.zfar > cam.znear) {
@@ -201,12 +197,18 @@ CameraSetup camera_setup(const Scene& scene, const RenderOptions& options) {
     const float zfar = cam.zfar > cam.znear ? cam.zfar : cam.znear + 1e6f;
     projection = glm::ortho(-cam.xmag, cam.xmag, -cam.ymag, cam.ymag, cam.znear, zfar);
   }
-  out.view_projection = projection * glm::inverse(cam.world);
+  out.clip_from_world = projection * glm::inverse(cam.world);
   out.viewer.position = glm::vec3(cam.world[3]);
   out.viewer.orthographic = cam.type == Camera::Type::orthographic;
   out.viewer.to_viewer = glm::normalize(glm::vec3(cam.world[2]));
   return out;
 }
+
+glm::mat4 clip_from_object(const FrameCamera& camera, const Instance& instance) {
+  return camera.clip_from_world * instance.world;
+}
+
+namespace {
 
 // Clip-space positions and varyings of one instance.
 struct InstanceVertices {
@@ -214,16 +216,15 @@ struct InstanceVertices {
   std::vector<float> varyings;
 };
 
-void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& view_projection,
+void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
                         int num_varyings, InstanceVertices& out) {
-  const glm::mat4 clip_from_object = view_projection * world;
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
   const size_t count = mesh.positions.size();
   out.clip.resize(count);
   out.varyings.resize(count * num_varyings);
   for (size_t v = 0; v < count; ++v) {
     const glm::vec4 p(mesh.positions[v], 1.0f);
-    out.clip[v] = clip_from_object * p;
+    out.clip[v] = clip_matrix * p;
     float* o = &out.varyings[v * num_varyings];
     const glm::vec3 w = glm::vec3(world * p);
     const glm::vec3 n = normal_matrix * mesh.normals[v];
@@ -286,7 +287,7 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options,
 
   // Render threads (this one included) run FTZ+DAZ (DESIGN.md floating-point mode).
   ScopedFlushDenormals ftz;
-  const CameraSetup camera = camera_setup(scene, options);
+  const FrameCamera camera = frame_camera(scene, options);
 
   SceneShader shader;
   shader.lights = prepare_lights(scene, options);
@@ -325,7 +326,8 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options,
     const bool mask = mat.alpha_mode == AlphaMode::mask;
     if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
     d.discard_by_alpha = mask && !mesh.colors.empty();
-    transform_instance(mesh, inst.world, camera.view_projection, desc.num_varyings, vertices[i]);
+    transform_instance(mesh, inst.world, clip_from_object(camera, inst), desc.num_varyings,
+                       vertices[i]);
     raster::DrawInput draw;
     draw.positions = vertices[i].clip;
     draw.varyings = vertices[i].varyings;

@@ -26,6 +26,7 @@
 
 #include "raster/frame.h"
 #include "scene/scene.h"
+#include "shading/phong_blinn.h"
 #include "shading/shading_material.h"
 
 namespace specula {
@@ -58,6 +59,20 @@ struct RenderResult {
   std::vector<MaterialChoice> materials;
   int width = 0, height = 0;
 };
+
+// The camera of a frame: clip from world (OpenGL conventions, see raster/frame.h), whether the
+// projection has a far plane, and the viewer for V. Shared with the reference renderer in tests
+// so that both rasterize the same clip-space vertices.
+struct FrameCamera {
+  glm::mat4 clip_from_world{1.0f};
+  bool far_plane = true;
+  Viewer viewer;
+};
+FrameCamera frame_camera(const Scene& scene, const RenderOptions& options);
+
+// The clip-space position of an object-space point of an instance, exactly as render_scene
+// computes it: (clip_from_world * world) * p in float.
+glm::mat4 clip_from_object(const FrameCamera& camera, const Instance& instance);
 
 // Checks `options` against `scene` (sizes, ssaa, threads, camera index, cos^n name, tolerance);
 // throws std::invalid_argument naming the value and the problem. render_scene calls it first.
