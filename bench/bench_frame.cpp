@@ -1,0 +1,136 @@
+// Whole-frame time of the renderer (raster/pipeline.h), one thread, with the per-stage split
+// (setup, raster, shading, resolve) as counters in ms per frame. Output is Google Benchmark's:
+// use --benchmark_format=json (or --benchmark_out=FILE --benchmark_out_format=json) for the
+// llvmpipe comparison.
+//
+// Benchmarks are named  frame/SCENE/WIDTHxHEIGHT/lights:L/n:N/MODEL/COSN  where COSN is "exact"
+// or "auto" (the fastest method per material within 1 8-bit level; the label names it).
+//   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
+//                 4 lights, n = 32, blinn, exact and auto
+//   --full:       every combination of {default, large, sphere:1000, sphere:100000,
+//                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
+//                 {phong, blinn} x {exact, auto}  (320 frames: filter with --benchmark_filter)
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "raster/pipeline.h"
+#include "scene/builtin_scenes.h"
+
+namespace {
+
+using namespace specula;
+
+// Built scenes, shared by benchmarks (building the large ones takes a while).
+const Scene& cached_scene(const std::string& name, int lights) {
+  static std::map<std::string, std::unique_ptr<Scene>> cache;
+  const std::string key = name + "#" + std::to_string(lights);
+  auto it = cache.find(key);
+  if (it != cache.end()) return *it->second;
+  Scene s;
+  if (name.starts_with("sphere:")) {
+    s = builtin_scene(name + ":" + std::to_string(lights));
+  } else {
+    s = builtin_scene(name);  // three point lights
+    if (lights == 1) s.lights.resize(1);
+    if (lights == 4) {
+      Light fill;
+      fill.type = LightType::directional;
+      fill.direction = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
+      fill.intensity = 0.25f;
+      s.lights.push_back(fill);
+    }
+  }
+  return *cache.emplace(key, std::make_unique<Scene>(std::move(s))).first->second;
+}
+
+struct Config {
+  std::string scene;
+  int width, height, lights;
+  float n;
+  ShadingModel model;
+  std::string cosn;
+};
+
+void run_frame(benchmark::State& state, Config c) {
+  const Scene& scene = cached_scene(c.scene, c.lights);
+  RenderOptions o;
+  o.width = c.width;
+  o.height = c.height;
+  o.threads = 1;
+  o.cosn = c.cosn;
+  o.overrides.has_model = true;
+  o.overrides.model = c.model;
+  o.overrides.has_shininess = true;
+  o.overrides.shininess = c.n;
+  std::vector<uint8_t> pixels(static_cast<size_t>(c.width) * c.height * 4);
+  raster::Target target;
+  target.pixels = pixels.data();
+  target.row_stride_bytes = static_cast<size_t>(c.width) * 4;
+  double setup = 0, raster_s = 0, shade = 0, resolve = 0;
+  RenderResult last;
+  for (auto _ : state) {
+    last = render_scene(scene, o, target);
+    setup += last.vertex_seconds + last.stats.setup_seconds;
+    raster_s += last.stats.raster_seconds;
+    shade += last.stats.shade_seconds;
+    resolve += last.stats.resolve_seconds;
+    benchmark::DoNotOptimize(pixels.data());
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["setup_ms"] = setup * 1e3 / frames;
+  state.counters["raster_ms"] = raster_s * 1e3 / frames;
+  state.counters["shade_ms"] = shade * 1e3 / frames;
+  state.counters["resolve_ms"] = resolve * 1e3 / frames;
+  state.counters["triangles"] = static_cast<double>(last.stats.triangles_in);
+  state.counters["samples_shaded"] = static_cast<double>(last.stats.samples_shaded);
+  std::string methods;
+  for (const MaterialChoice& m : last.materials)
+    if (methods.find(m.method) == std::string::npos) methods += (methods.empty() ? "" : ",") + m.method;
+  state.SetLabel("cosn=" + methods);
+}
+
+void add(const Config& c) {
+  const std::string name = "frame/" + c.scene + "/" + std::to_string(c.width) + "x" +
+                           std::to_string(c.height) + "/lights:" + std::to_string(c.lights) +
+                           "/n:" + std::to_string(static_cast<int>(c.n)) + "/" +
+                           (c.model == ShadingModel::phong ? "phong" : "blinn") + "/" + c.cosn;
+  benchmark::RegisterBenchmark(name.c_str(), run_frame, c)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->MinTime(0.2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool full = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--full") == 0) full = true;
+    else args.push_back(argv[i]);
+  }
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  const std::vector<std::pair<int, int>> sizes = {{1280, 720}, {1920, 1080}};
+  if (full) {
+    for (const char* scene : {"default", "large", "sphere:1000", "sphere:100000", "sphere:1000000"})
+      for (auto [w, h] : sizes)
+        for (int lights : {1, 4})
+          for (float n : {32.0f, 1000.0f})
+            for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
+              for (const char* cosn : {"exact", "auto"}) add({scene, w, h, lights, n, model, cosn});
+  } else {
+    for (const char* scene : {"sphere:1000", "sphere:100000", "sphere:1000000", "default"})
+      for (auto [w, h] : sizes)
+        for (const char* cosn : {"exact", "auto"})
+          add({scene, w, h, 4, 32.0f, ShadingModel::blinn, cosn});
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,84 @@
+// Whole images of the default scene against the double-precision reference renderer
+// (tests/support/reference_renderer.h): the exact cos^n method within one 8-bit level, every
+// approximate method within the level bound its certified error gives (DESIGN.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "raster/pipeline.h"
+#include "scene/builtin_scenes.h"
+#include "tests/support/reference_renderer.h"
+
+namespace specula {
+namespace {
+
+RenderOptions small_default(ShadingModel model) {
+  RenderOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.overrides.has_model = true;
+  o.overrides.model = model;
+  return o;
+}
+
+const char* name_of(ShadingModel m) { return m == ShadingModel::phong ? "phong" : "blinn"; }
+
+// The reference of the default scene per model, computed once for the whole file.
+const test::ReferenceImage& reference_for(ShadingModel model) {
+  static std::map<ShadingModel, test::ReferenceImage> cache;
+  auto it = cache.find(model);
+  if (it == cache.end())
+    it = cache.emplace(model, test::reference_render(builtin_scene("default"), small_default(model))).first;
+  return it->second;
+}
+
+TEST(RenderReference, ExactMethodIsWithinOneLevelOfTheDoubleReference) {
+  const Scene scene = builtin_scene("default");
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
+    RenderOptions o = small_default(model);
+    o.cosn = "exact";
+    const Rgba8Image fast = render_rgba8(scene, o);
+    EXPECT_LE(test::max_level_difference(reference_for(model), fast.pixels), 1) << name_of(model);
+    // The image is not trivially dark: the highlights reach well above mid grey.
+    int brightest = 0;
+    for (size_t i = 0; i < fast.pixels.size(); i += 4)
+      brightest = std::max<int>(brightest, fast.pixels[i]);
+    EXPECT_GT(brightest, 200) << name_of(model);
+  }
+}
+
+TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
+  const Scene scene = builtin_scene("default");
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
+    for (const cosn::Method* method : cosn::all_methods()) {
+      RenderOptions o = small_default(model);
+      o.cosn = std::string(method->name);
+      const Rgba8Image fast = render_rgba8(scene, o);
+      double allowed = 0;
+      for (const MaterialChoice& c : fast.result.materials) allowed = std::max(allowed, c.bound_levels);
+      // + 1: the float-vs-double rounding the exact method is allowed too.
+      const int limit = static_cast<int>(std::floor(allowed)) + 1;
+      EXPECT_LE(test::max_level_difference(reference_for(model), fast.pixels), limit)
+          << name_of(model) << " " << method->name << " (bound " << allowed << " levels)";
+    }
+  }
+}
+
+TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
+  const Scene scene = builtin_scene("default");
+  RenderOptions exact;
+  exact.width = 640;
+  exact.height = 360;
+  RenderOptions automatic = exact;
+  automatic.cosn = "auto";
+  automatic.tolerance = 1.0;
+  const Rgba8Image a = render_rgba8(scene, exact), b = render_rgba8(scene, automatic);
+  int worst = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
+  EXPECT_LE(worst, 1);
+  for (const MaterialChoice& c : b.result.materials) EXPECT_LE(c.bound_levels, 1.0) << c.material;
+}
+
+}  // namespace
+}  // namespace specula
