@@ -13,7 +13,11 @@ std::string num(double v) {
   return buf;
 }
 
-std::string vec(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+std::string vec(const glm::vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", double(v.x), double(v.y), double(v.z));
+  return buf;
+}
 
 const char* light_type(LightType t) {
   switch (t) {
