@@ -1,0 +1,82 @@
+// The method registry, the double reference, and the sampled error estimate shared by methods
+// whose bound is not derived analytically.
+#include "shading/cosn/cosn.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "shading/cosn/method_support.h"
+
+namespace specula::cosn {
+
+namespace {
+// Table order: the references first, then roughly from most to least accurate.
+const std::array<const Method*, 5> kMethods = {
+    &kExact, &kExp2PolyPrecise, &kExp2PolyMid, &kExp2PolyFast, &kSchlick,
+};
+}  // namespace
+
+std::span<const Method* const> all_methods() { return kMethods; }
+
+const Method* find_method(std::string_view name) {
+  for (const Method* m : kMethods)
+    if (m->name == name) return m;
+  return nullptr;
+}
+
+double reference(double x, double n) {
+  if (!(x > 0.0)) return 0.0;  // x <= 0 or NaN
+  if (x >= 1.0) return 1.0;
+  return std::pow(x, detail::clamp_exponent(n));
+}
+
+namespace detail {
+
+double sampled_max_error(double n, double (*f)(const Prepared& p, double x), const Prepared& p) {
+  auto err = [&](double x) { return std::abs(f(p, x) - reference(x, n)); };
+  // Samples: uniform in x, and log-spaced in 1 - x from 1 down to 2^-26 (where x^n changes
+  // fastest for large n).
+  constexpr int kUniform = 2048, kNearOne = 2048;
+  std::array<double, kUniform + kNearOne + 1> xs;
+  int count = 0;
+  for (int i = 0; i <= kUniform; ++i) xs[count++] = static_cast<double>(i) / kUniform;
+  for (int i = 0; i < kNearOne; ++i) xs[count++] = 1.0 - std::exp2(-26.0 * (i + 0.5) / kNearOne);
+  std::sort(xs.begin(), xs.begin() + count);
+  double best = 0.0;
+  std::array<int, 4> top{};  // indices of the largest local maxima
+  std::array<double, 4> top_err{};
+  for (int i = 0; i < count; ++i) {
+    const double e = err(xs[i]);
+    best = std::max(best, e);
+    const double left = i > 0 ? err(xs[i - 1]) : -1.0, right = i + 1 < count ? err(xs[i + 1]) : -1.0;
+    if (e >= left && e >= right) {
+      auto slot = std::min_element(top_err.begin(), top_err.end());
+      if (e > *slot) {
+        top[slot - top_err.begin()] = i;
+        *slot = e;
+      }
+    }
+  }
+  // Golden-section refinement of each local maximum between its neighbours.
+  for (int t = 0; t < 4; ++t) {
+    if (top_err[t] <= 0.0) continue;
+    const int i = top[t];
+    double a = xs[std::max(i - 1, 0)], b = xs[std::min(i + 1, count - 1)];
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double ec = err(c), ed = err(d);
+    for (int it = 0; it < 60 && b - a > 1e-17; ++it) {
+      if (ec > ed) {
+        b = d, d = c, ed = ec, c = b - g * (b - a), ec = err(c);
+      } else {
+        a = c, c = d, ec = ed, d = a + g * (b - a), ed = err(d);
+      }
+    }
+    best = std::max({best, ec, ed});
+  }
+  return best;
+}
+
+}  // namespace detail
+}  // namespace specula::cosn

@@ -1,0 +1,36 @@
+// exact: x^n by double-precision std::pow, one lane at a time; the reference inside the lanes.
+//
+// Formula: (float) std::pow((double) x, n), n kept in double.  Source: the C library (glibc pow,
+// correctly rounded in practice).  Cost: eight scalar pow calls (~100+ ns per eight lanes).
+// Error over x in [0, 1], every n: only the final rounding to float (<= 2^-25) and the flush of
+// results below 2^-24; measured max abs error <= 6.0e-8 for all n (specula cosn accuracy).
+// Bound: 2^-24 (the flush), certified.  Valid for every x and n in [0, 10000].
+#include <cmath>
+
+#include "shading/cosn/method_support.h"
+
+namespace specula::cosn {
+namespace {
+
+Prepared prepare_exact(double n) {
+  Prepared p = detail::prepared_for(kExact, n);
+  detail::put_double(p, 0, detail::clamp_exponent(n));
+  // Rounding to float is <= 2^-25; the flush loses < 2^-24; they never apply to the same lane.
+  p.bound = detail::kFlushError;
+  return p;
+}
+
+F8 eval_exact(const Prepared& p, F8 x) {
+  const double n = detail::get_double(p, 0);
+  alignas(32) float in[8], out[8];
+  x.store(in);
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<float>(reference(in[i], n));
+  return detail::apply_contract(x, F8::load(out));
+}
+
+}  // namespace
+
+const Method kExact{"exact", "(float) std::pow((double) x, n)", "C library pow (double)", 120.0,
+                    prepare_exact, eval_exact};
+
+}  // namespace specula::cosn

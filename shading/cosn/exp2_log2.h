@@ -1,0 +1,74 @@
+// Lane kernels for x^n = exp2(n * log2 x) with the minimax polynomials of cosn_coefficients.h,
+// and the certified error bound of that composition. Used by the exp2-poly methods, the
+// fractional part of square-multiply and the spherical Gaussian.
+//
+// Reduction (after musl's logf/exp2f, Szabolcs Nagy 2017):
+//   x = m * 2^e with m in [sqrt(1/2), sqrt(2)) read from the float bits (subnormal x scaled by
+//   2^24 first, exactly); log2 x = e + r*Q(r), r = m - 1 (exact, Sterbenz);
+//   t = n * log2 x, clamped to [-25, 0]; t = i + f with i = round(t), f in [-1/2, 1/2] exact;
+//   2^t = P(f) * 2^i, the 2^i applied to the float's exponent bits (P(f)*2^i >= 2^-26: normal).
+//
+// Error (proved in the comment of pow_exp2_log2_bound): if the computed t has relative error
+// rho (log2 polynomial plus roundings), |2^t' - 2^t| <= max over T >= 0 of 2^-T (2^(rho T) - 1)
+// = rho/(1 - rho) * 2^-T*, T* = -log2(1 - rho)/rho, about rho/e: INDEPENDENT of n. This is why
+// log2 is fitted in relative error.
+#pragma once
+
+#include <cstddef>
+
+#include "shading/cosn/method_support.h"
+
+namespace specula::cosn::detail {
+
+// Horner with explicit fma; c lowest order first.
+template <std::size_t N>
+inline F8 horner(const float (&c)[N], F8 r) {
+  F8 acc(c[N - 1]);
+  for (std::size_t i = N - 1; i-- > 0;) acc = fma(acc, r, F8(c[i]));
+  return acc;
+}
+
+// log2 x for positive x (normal or subnormal), with the relative error of Q plus the rounding of
+// the Horner evaluation (tests/test_cosn_polynomials.cpp checks every float of the reduced range).
+// Other inputs give a finite or NaN value that apply_contract masks.
+template <std::size_t NQ>
+inline F8 log2_poly(F8 x, const float (&q)[NQ]) {
+  const M8 subnormal = x < F8(0x1p-126f);
+  x = select(subnormal, x * F8(0x1p24f), x);
+  const I8 bits = as_int(x);
+  // k = floor(log2(x / sqrt(1/2))): the exponent that puts m in [sqrt(1/2), sqrt(2)).
+  const I8 k = (bits - I8(0x3f3504f3)) >> 23;
+  const F8 m = as_float(bits - (k << 23));
+  const F8 e = to_float(k) - mask_to_zero(subnormal, F8(24.0f));
+  const F8 r = m - F8(1.0f);
+  return fma(r, horner(q, r), e);
+}
+
+// 2^t for t clamped to [-25, 0], with the relative error of P plus the Horner rounding.
+template <std::size_t NP>
+inline F8 exp2_poly_clamped(F8 t, const float (&p)[NP]) {
+  t = min(max(t, F8(-25.0f)), F8(0.0f));  // NaN -> -25 (max returns its second operand)
+  const F8 i = round(t);
+  const F8 f = t - i;  // exact: |f| <= 1/2 and t, i are multiples of ulp(t)
+  const F8 y = horner(p, f);
+  return as_float(as_int(y) + (to_int(i) << 23));
+}
+
+// x^n, before the contract (callers apply_contract).
+template <std::size_t NQ, std::size_t NP>
+inline F8 pow_exp2_log2(F8 x, F8 n, const float (&q)[NQ], const float (&p)[NP]) {
+  return exp2_poly_clamped(n * log2_poly(x, q), p);
+}
+
+// Certified bound of max |pow_exp2_log2(x, n) - x^n| over x in [0, 1] after apply_contract, for
+// any n in [0, 10000], given
+//   log_rel: max relative error of the float evaluation of log2_poly over the reduced range;
+//   exp_rel: max relative error of the float evaluation of P over f in [-1/2, 1/2].
+// t is n (rounded to float: u) times (e + log2 m) (the sum rounds: u; log2 m: log_rel), rounded
+// (u); for e != 0, |log2 m| <= 1/2 <= |e + log2 m|, so in every case |t' - t| <= rho |t| with
+// rho = log_rel + 3u (+ second order). Then |2^t' - 2^t| <= 2^-T (2^(rho T) - 1), T = |t|,
+// maximised at T* above; the clamp to [-25, 0] only moves t' toward the true value or into the
+// flushed range. P adds exp_rel of a value <= 1; the flush adds < 2^-24 where it applies.
+double pow_exp2_log2_bound(double log_rel, double exp_rel);
+
+}  // namespace specula::cosn::detail

@@ -1,0 +1,83 @@
+// exp2-poly-fast | exp2-poly-mid | exp2-poly-precise: x^n = exp2(n * log2 x) with our own
+// minimax polynomials (scripts/fit_cosn.py, Remez; log2 in relative error), kernel in
+// exp2_log2.h.
+//
+// Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f); degrees (Q, P): fast (2, 3),
+// mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy, 2017),
+// coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
+// Cost: (deg Q + deg P + 2) fma plus ~10 integer/compare lane ops (~2-4 ns per eight lanes).
+// Certified bound (every n in [0, 10000]; n-independent): fast 1.015e-3, mid 9.36e-5,
+// precise 5.27e-7 (pow_exp2_log2_bound).  Measured max abs error, n in {0.5 .. 10000}
+// (specula cosn accuracy): fast 3.9e-4 (n = 0.5) .. 9.6e-4 (n = 8) .. 4.1e-4 (n = 1000);
+// mid 7.3e-5 for every n; precise 1.9e-7 for every n.
+// Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode (read as 0
+// under DAZ); no subnormal intermediates (t is clamped to [-25, 0]).
+#include <cmath>
+
+#include "shading/cosn/cosn_coefficients.h"
+#include "shading/cosn/exp2_log2.h"
+
+namespace specula::cosn {
+
+namespace detail {
+double pow_exp2_log2_bound(double log_rel, double exp_rel) {
+  const double u = kUnitRoundoff;
+  const double rho = (log_rel + 3.0 * u) * (1.0 + 1e-6);
+  const double t_star = -std::log2(1.0 - rho) / rho;
+  const double from_t = rho / (1.0 - rho) * std::exp2(-t_star);
+  // 2^t' (1 + exp_rel) with 2^t' <= 1: the exp2 polynomial adds at most exp_rel.
+  return from_t * (1.0 + exp_rel) + exp_rel + kFlushError;
+}
+}  // namespace detail
+
+namespace {
+namespace k = coefficients;
+
+// Horner rounding allowed on top of each polynomial's exact-arithmetic error (the float
+// evaluation is checked exhaustively/densely by tests/test_cosn_polynomials.cpp).
+constexpr double kHornerSlack = 2.0 * detail::kUnitRoundoff;
+
+template <const Method& M, const auto& Q, const auto& P>
+Prepared prepare_tier(double n, double q_err, double p_err) {
+  Prepared p = detail::prepared_for(M, n);
+  p.bound = detail::pow_exp2_log2_bound(q_err + kHornerSlack, p_err + kHornerSlack);
+  return p;
+}
+
+Prepared prepare_fast(double n) {
+  return prepare_tier<kExp2PolyFast, k::kLog2Q2, k::kExp2P3>(n, k::kLog2Q2RelError,
+                                                             k::kExp2P3RelError);
+}
+Prepared prepare_mid(double n) {
+  return prepare_tier<kExp2PolyMid, k::kLog2Q4, k::kExp2P3>(n, k::kLog2Q4RelError,
+                                                            k::kExp2P3RelError);
+}
+Prepared prepare_precise(double n) {
+  return prepare_tier<kExp2PolyPrecise, k::kLog2Q7, k::kExp2P5>(n, k::kLog2Q7RelError,
+                                                                k::kExp2P5RelError);
+}
+
+F8 eval_fast(const Prepared& p, F8 x) {
+  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q2, k::kExp2P3));
+}
+F8 eval_mid(const Prepared& p, F8 x) {
+  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q4, k::kExp2P3));
+}
+F8 eval_precise(const Prepared& p, F8 x) {
+  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q7, k::kExp2P5));
+}
+
+}  // namespace
+
+const Method kExp2PolyFast{"exp2-poly-fast", "exp2(n log2 x), log2 deg 3, exp2 deg 3 (minimax)",
+                           "minimax fit (this project), musl reduction (Nagy 2017)", 2.5,
+                           prepare_fast, eval_fast};
+const Method kExp2PolyMid{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
+                          "minimax fit (this project), musl reduction (Nagy 2017)", 3.0,
+                          prepare_mid, eval_mid};
+const Method kExp2PolyPrecise{"exp2-poly-precise",
+                              "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
+                              "minimax fit (this project), musl reduction (Nagy 2017)", 4.0,
+                              prepare_precise, eval_precise};
+
+}  // namespace specula::cosn

@@ -1,0 +1,61 @@
+// Pieces every cos^n method shares: the contract applied to a raw result, exponent clamping,
+// float rounding constants, and the declarations of the method objects that cosn.cpp lists.
+// Internal to shading/cosn (not part of the cosn.h API).
+#pragma once
+
+#include <cmath>
+#include <cstring>
+
+#include "shading/cosn/cosn.h"
+
+namespace specula::cosn::detail {
+
+// Results below this are returned as 0 (contract), so no method produces subnormals.
+inline constexpr float kFlushBelow = 0x1p-24f;
+// Unit roundoff of float round-to-nearest: |fl(a op b) - a op b| <= kUnitRoundoff * |a op b|.
+inline constexpr double kUnitRoundoff = 0x1p-24;
+// Largest error the flush rule itself adds: a true value just below 2^-24 returned as 0.
+inline constexpr double kFlushError = 0x1p-24 * (1.0 + 0x1p-20);
+
+// n clamped to [0, 10000]; NaN counts as 0 (the CLI rejects NaN before it gets here).
+inline double clamp_exponent(double n) {
+  if (!(n > 0.0)) return 0.0;
+  return n < 10000.0 ? n : 10000.0;
+}
+
+// A Prepared with the fields every method fills: method, n (clamped, as float).
+inline Prepared prepared_for(const Method& m, double n) {
+  Prepared p;
+  p.method = &m;
+  p.n = static_cast<float>(clamp_exponent(n));
+  return p;
+}
+
+// A double kept in two of Prepared::c's floats (slots c[i], c[i+1]).
+inline void put_double(Prepared& p, int i, double v) { std::memcpy(&p.c[i], &v, sizeof v); }
+inline double get_double(const Prepared& p, int i) {
+  double v;
+  std::memcpy(&v, &p.c[i], sizeof v);
+  return v;
+}
+
+// The contract applied to y, a method's value of x^n that is meaningful for x in (0, 1):
+// NaN or below 2^-24 -> 0, above 1 -> 1; x <= 0 or NaN -> 0; x >= 1 (and +inf) -> 1.
+inline F8 apply_contract(F8 x, F8 y) {
+  const M8 keep = (y >= F8(kFlushBelow)) & (x > F8::zero());  // both false on NaN
+  y = mask_to_zero(keep, min(y, F8(1.0f)));
+  return select(x >= F8(1.0f), F8(1.0f), y);
+}
+
+// Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x
+// and log-spaced in 1 - x) and golden-section refinement around the largest samples. An
+// ESTIMATE, not a proof: methods that use it say so.
+double sampled_max_error(double n, double (*f)(const Prepared& p, double x), const Prepared& p);
+
+}  // namespace specula::cosn::detail
+
+namespace specula::cosn {
+// The method objects (one family per .cpp), listed in order by cosn.cpp.
+extern const Method kExact, kPowFloat, kSquareMultiply, kSchlick, kLimit, kLimitK4, kLimitK8,
+    kLimit2, kSg, kExp2PolyFast, kExp2PolyMid, kExp2PolyPrecise, kTable;
+}  // namespace specula::cosn
