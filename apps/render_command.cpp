@@ -12,6 +12,9 @@
 #include "apps/image_output.h"
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf_import.h"
+#include "scene/scene_load_error.h"
+#include "scene/scene_summary.h"
 
 namespace specula::cli {
 namespace {
@@ -42,9 +45,16 @@ Scene load_scene(const RenderArgs& a) {
       throw Failure(e.what());
     }
   }
-  throw Failure("scene '" + a.scene +
-                "': not a built-in scene, and glTF import is not part of this build yet (" +
-                builtin_scene_help() + ")");
+  GltfImportOptions gltf;
+  gltf.scene = a.scene_index;
+  std::vector<std::string> warnings;
+  try {
+    Scene scene = import_gltf(a.scene, gltf, warnings);
+    for (const std::string& w : warnings) std::fprintf(stderr, "specula: warning: %s\n", w.c_str());
+    return scene;
+  } catch (const SceneLoadError& e) {
+    throw Failure(std::string(e.what()) + " (" + builtin_scene_help() + ")");
+  }
 }
 
 RenderOptions to_options(const RenderArgs& a) {
@@ -88,11 +98,8 @@ void run_render(const RenderArgs& a) {
     throw Failure(e.what());
   }
   if (a.info) {
-    std::printf("scene '%s': %zu meshes, %zu instances, %llu triangles, %zu materials, %zu lights, "
-                "%zu cameras\n",
-                a.scene.c_str(), scene.meshes.size(), scene.instances.size(),
-                static_cast<unsigned long long>(triangle_count(scene)), scene.materials.size(),
-                scene.lights.size(), scene.cameras.size());
+    std::printf("scene '%s'\n%s", a.scene.c_str(), describe_scene(scene).c_str());
+    std::printf("cos^n per material (--cosn %s):\n", a.cosn.c_str());
     print_choices(choose_cosn_methods(scene, options));
     return;
   }

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "scene/framing_camera.h"
 #include "shading/cosn/cosn.h"
 #include "shading/lanes.h"
 #include "shading/phong_blinn.h"
@@ -181,9 +182,8 @@ class SceneShader {
 
 FrameCamera frame_camera(const Scene& scene, const RenderOptions& options) {
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-  if (scene.cameras.empty())
-    throw std::invalid_argument("the scene has no camera (framing camera not available yet)");
-  const Camera& cam = scene.cameras[options.camera < 0 ? 0 : options.camera];
+  const Camera cam = scene.cameras.empty() ? framing_camera(scene, aspect)
+                                           : scene.cameras[options.camera < 0 ? 0 : options.camera];
   FrameCamera out;
   glm::mat4 projection;
   if (cam.type == Camera::Type::perspective) {

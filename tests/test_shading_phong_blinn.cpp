@@ -110,9 +110,11 @@ TEST(PhongBlinn, ExactMethodMatchesDoubleReference) {
   mat.ks = {0.5f, 0.5f, 0.4f};
   mat.emissive = {0.01f, 0.0f, 0.02f};
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
-    for (float n : {0.0f, 0.5f, 1.0f, 8.0f, 32.0f, 128.0f, 512.0f, 1000.0f, 10000.0f}) {
-      // float rounding of the cosine (a few ulp) is multiplied by n in x^n.
-      const double tolerance = 2e-6 + 4e-7 * n;
+    for (float n : {0.5f, 1.0f, 8.0f, 32.0f, 128.0f, 512.0f, 1000.0f, 10000.0f}) {
+      // The float cosine is off by e ~ 3e-7; x^n moves by at most n*e for n >= 1 and by e^n
+      // for n < 1 (Hoelder). (n = 0 is a step at x = 0: no tolerance would mean anything.)
+      const double e = 3e-7;
+      const double tolerance = 2e-6 + (n >= 1.0f ? 1.3 * e * n : std::pow(e, double(n)));
       EXPECT_LE(compare_to_reference(mat, model, n, lights, c), tolerance)
           << (model == ShadingModel::phong ? "phong" : "blinn") << " n=" << n;
     }
