@@ -21,8 +21,8 @@ case "${1:-}" in
   demo)
     configure_and_build build -DCMAKE_BUILD_TYPE=Release -DSPECULA_BUILD_TESTS=OFF
     mkdir -p out
-    build/bin/specula cosn accuracy --csv out/cosn-accuracy.csv
-    echo "wrote $root/out/cosn-accuracy.csv"
+    build/bin/specula render default -o out/default.png
+    echo "$root/out/default.png"
     ;;
   test)
     configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=avx2
