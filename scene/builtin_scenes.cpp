@@ -16,7 +16,11 @@ constexpr std::array<float, 6> kRowExponents = {1.0f, 8.0f, 32.0f, 128.0f, 512.0
 // highlights stay visible and below white.
 constexpr std::array<glm::vec3, 6> kColumnColors = {
     glm::vec3(0.60f, 0.08f, 0.06f), glm::vec3(0.62f, 0.32f, 0.04f), glm::vec3(0.40f, 0.50f, 0.05f),
-    glm::vec3(0.05f, 0.42f, 0.20f), glm::vec3(0.05f, 0.20f, 0.55f), glm::vec3(0.35f, 0.08f, 0.50f)};
+    glm::vec3(0.05f, 0.42f, 0.20f), glm::vec3(0.05f, 0.20f, 0.55f), glm::vec3(0.34f, 0.08f, 0.40f)};
+
+// Specular reflectance per column: broad lobes (small n) reflect less at their peak, so that the
+// n = 1 and n = 8 highlights, which cover much of the sphere, do not wash it out or clip.
+constexpr std::array<float, 6> kColumnSpecular = {0.10f, 0.22f, 0.32f, 0.40f, 0.42f, 0.42f};
 
 Camera look_at_camera(glm::vec3 eye, glm::vec3 target, float yfov) {
   Camera c;
@@ -33,15 +37,15 @@ void add_row_lights(Scene& s, float scale) {
   Light key;
   key.color = {1.0f, 0.86f, 0.70f};  // warm
   key.position = glm::vec3(-6.0f, 6.0f, 8.0f) * scale;
-  key.intensity = 75.0f * scale * scale;
+  key.intensity = 60.0f * scale * scale;
   Light cool;
   cool.color = {0.55f, 0.72f, 1.0f};  // cool blue
   cool.position = glm::vec3(7.0f, 3.0f, 7.0f) * scale;
-  cool.intensity = 60.0f * scale * scale;
+  cool.intensity = 45.0f * scale * scale;
   Light rim;
   rim.color = {0.7f, 1.0f, 0.75f};  // green, low
   rim.position = glm::vec3(0.0f, -7.0f, 6.0f) * scale;
-  rim.intensity = 40.0f * scale * scale;
+  rim.intensity = 30.0f * scale * scale;
   s.lights = {key, cool, rim};
   s.ambient = glm::vec3(0.04f);
 }
@@ -52,7 +56,7 @@ Material sphere_material(int column, ShadingModel model) {
            std::to_string(static_cast<int>(kRowExponents[column]));
   m.kd = kColumnColors[column];
   m.ka = m.kd;
-  m.ks = glm::vec3(0.45f);
+  m.ks = glm::vec3(kColumnSpecular[column]);
   m.shininess = kRowExponents[column];
   m.model = model;
   return m;
@@ -89,8 +93,9 @@ Scene default_scene() {
   add_row_materials(s);
   add_row_lights(s, 1.0f);
   // Phong row on top (row 0), Blinn below (row 1); columns n = 1 ... 1000.
-  add_sphere_grid(s, uv_sphere(96, 48), 6, 2, 2.5f, [](int c, int r) { return r * 6 + c; });
-  s.cameras.push_back(look_at_camera({0.0f, 0.0f, 10.6f}, {0.0f, 0.0f, 0.0f}, 0.8f));
+  add_sphere_grid(s, uv_sphere(96, 48), 6, 2, 2.3f, [](int c, int r) { return r * 6 + c; });
+  // A long lens (yfov 0.5 rad from 15.8 m) keeps the outer spheres round.
+  s.cameras.push_back(look_at_camera({0.0f, 0.0f, 15.8f}, {0.0f, 0.0f, 0.0f}, 0.5f));
   return s;
 }
 

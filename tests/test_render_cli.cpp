@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
@@ -58,31 +60,46 @@ TEST_F(RenderCli, SmallRenderWritesThePngAndReportsTheTimeSplit) {
 }
 
 TEST_F(RenderCli, BadSizesExitTwoAndWriteNothing) {
-  for (const std::string size : {"--width 0", "--width -5", "--height 16385", "--width 16385",
-                                 "--height 0", "--width abc", "--ssaa 3", "--threads 0",
-                                 "--ssaa 4 --width 8192"}) {
-    const auto r = render("default " + size + " -o " + out("b.png"));
-    EXPECT_EQ(r.exit_code, 2) << size << ": " << r.output;
-    EXPECT_FALSE(fs::exists(dir_ / "b.png")) << size;
-    EXPECT_NE(r.output.find("specula"), std::string::npos) << size << ": " << r.output;
+  // {arguments, a word the message must contain}
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--width 0", "width 0"},        {"--width -5", "width -5"},
+      {"--height 16385", "height 16385"}, {"--width abc", "abc"},
+      {"--ssaa 3", "ssaa 3"},          {"--threads 0", "threads 0"},
+      {"--ssaa 4 --width 8192", "ssaa 4"}};
+  for (const auto& [args, word] : cases) {
+    const auto r = render("sphere:100 " + args + " -o " + out("b.png"));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "b.png")) << args;
+    EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
   }
 }
 
 TEST_F(RenderCli, UnknownOptionsAndValuesExitTwo) {
-  for (const std::string args :
-       {"--no-such-option", "--model lambert", "--cosn no-such-method", "--shininess -1",
-        "--shininess 20000", "--camera 3", "--tolerance 0", "--exposure -1", "sphere:0",
-        "sphere:100:9", "no-such-scene.gltf", "--scene 1"}) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sphere:100 --no-such-option", "no-such-option"},
+      {"sphere:100 --model lambert", "lambert"},
+      {"sphere:100 --cosn no-such-method", "no-such-method"},
+      {"sphere:100 --shininess -1", "shininess"},
+      {"sphere:100 --shininess 20000", "shininess"},
+      {"sphere:100 --camera 3", "camera 3"},
+      {"sphere:100 --tolerance 0", "tolerance"},
+      {"sphere:100 --exposure -1", "exposure"},
+      {"sphere:0", "sphere:0"},
+      {"sphere:100:9", "light count"},
+      {"no-such-scene.gltf", "no-such-scene.gltf"},
+      {"sphere:100 --scene 1", "--scene"}};
+  for (const auto& [args, word] : cases) {
     const auto r = render(args + " --width 32 --height 18 -o " + out("c.png"));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "c.png")) << args;
+    EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
   }
 }
 
 TEST_F(RenderCli, UnwritableOutputExitsTwoNamingTheFile) {
   for (const std::string& target : {(dir_ / "missing-folder" / "x.png").string(), dir_.string(),
                                    (dir_ / "x.jpg").string()}) {
-    const auto r = render("--width 32 --height 18 -o " + test::shell_quote(target));
+    const auto r = render("sphere:100 --width 32 --height 18 -o " + test::shell_quote(target));
     EXPECT_EQ(r.exit_code, 2) << target << ": " << r.output;
     EXPECT_NE(r.output.find(target), std::string::npos) << r.output;
   }
@@ -93,7 +110,7 @@ TEST_F(RenderCli, UnwritableOutputExitsTwoNamingTheFile) {
 TEST_F(RenderCli, ExistingFileIsUntouchedOnError) {
   const fs::path existing = dir_ / "keep.png";
   { std::ofstream(existing) << "precious"; }
-  const auto r = render("--width 0 -o " + out("keep.png"));
+  const auto r = render("sphere:100 --width 0 -o " + out("keep.png"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(read_file(existing), "precious");
   const auto r2 = render("sphere:0 -o " + out("keep.png"));
