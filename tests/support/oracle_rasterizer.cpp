@@ -47,10 +47,12 @@ void rasterize_piece(OracleVertex v0, OracleVertex v1, OracleVertex v2, const ra
   // Samples whose centre lies in the bounding box, clamped to the grid.
   const int64_t xmin = std::min({v0.x, v1.x, v2.x}), xmax = std::max({v0.x, v1.x, v2.x});
   const int64_t ymin = std::min({v0.y, v1.y, v2.y}), ymax = std::max({v0.y, v1.y, v2.y});
-  const int64_t x_lo = std::max<int64_t>(0, floor_div(xmin - 128, 256));
-  const int64_t x_hi = std::min<int64_t>(options.width - 1, floor_div(xmax - 128, 256) + 1);
-  const int64_t y_lo = std::max<int64_t>(0, floor_div(ymin - 128, 256));
-  const int64_t y_hi = std::min<int64_t>(options.height - 1, floor_div(ymax - 128, 256) + 1);
+  const int64_t x_lo = std::max<int64_t>({0, options.region_x0, floor_div(xmin - 128, 256)});
+  const int64_t x_hi = std::min<int64_t>({options.width - 1, options.region_x1 - 1,
+                                          floor_div(xmax - 128, 256) + 1});
+  const int64_t y_lo = std::max<int64_t>({0, options.region_y0, floor_div(ymin - 128, 256)});
+  const int64_t y_hi = std::min<int64_t>({options.height - 1, options.region_y1 - 1,
+                                          floor_div(ymax - 128, 256) + 1});
   for (int64_t y = y_lo; y <= y_hi; ++y) {
     for (int64_t x = x_lo; x <= x_hi; ++x) {
       const int64_t px = 256 * x + 128, py = 256 * y + 128;

@@ -31,6 +31,9 @@ struct OracleSample {
 struct OracleOptions {
   int width = 1, height = 1;  // sample grid
   bool far_plane = true;
+  // Only samples in [region_x0, region_x1) x [region_y0, region_y1) are reported (a window into a
+  // huge grid); the default is the whole grid.
+  int region_x0 = 0, region_y0 = 0, region_x1 = 1 << 30, region_y1 = 1 << 30;
 };
 
 // Appends the samples covered by triangle `triangle` of `draw` (cull mode and winding from the

@@ -1,0 +1,56 @@
+// Internal to raster/: what Frame::prepare() produces and the per-thread tile buffers. Not for
+// the pipeline (it uses frame.h only).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/frame.h"
+#include "raster/snap.h"
+#include "raster/triangle_setup.h"
+
+namespace specula::raster {
+
+inline constexpr int kTileSamples = kTileSize * kTileSize;
+inline constexpr int32_t kNoTriangle = -1;  // visibility buffer: nothing covers the sample
+
+struct DrawRecord {
+  uint32_t draw_id = 0;  // PixelBatch::draw
+  bool needs_discard = false;
+};
+
+struct Frame::State {
+  FrameDesc desc;
+  Viewport viewport;  // the sample grid: width*ssaa x height*ssaa
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<DrawInput> pending;     // added, not yet prepared
+  std::vector<DrawRecord> draws;      // by draw index (submission order)
+  // Set-up triangles by slot (submission order; clipped pieces in place of their triangle).
+  std::vector<RasterTriangle> triangles;
+  std::vector<uint32_t> slot_draw;    // draw index per slot
+  std::vector<float> planes;          // plane_stride(num_varyings) floats per slot
+  std::vector<std::vector<uint32_t>> bins;  // per tile (row-major): slots in submission order
+  FrameStats stats;
+};
+
+// Per-thread tile buffers; sized so that one tile's state stays in L2.
+struct TileWorker::State {
+  // Visibility buffer, row-major 64 x 64 samples, +8 so an 8-wide access at a row end stays inside.
+  alignas(64) float depth[kTileSamples + 8];   // reversed-Z; -inf where nothing was drawn
+  alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
+  alignas(64) float color[3][kTileSamples];    // linear RGB of covered samples (shading pass)
+  std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
+  std::vector<uint32_t> group_count;           // counting sort of samples by draw
+  PixelBatch batch;
+  FrameStats stats;
+};
+
+// The three per-tile passes (tile_raster.cpp, tile_shade.cpp, tile_resolve.cpp).
+void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
+                    TileWorker::State& worker);
+void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
+                TileWorker::State& worker);
+void resolve_tile(const Frame::State& frame, int tile, const Target& target,
+                  const TileWorker::State& worker);
+
+}  // namespace specula::raster

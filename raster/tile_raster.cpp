@@ -1,0 +1,126 @@
+// Stage 2, per tile: scanline traversal of each binned triangle into the tile's visibility
+// buffer (depth + triangle slot per sample), in submission order.
+// Rows y in [y_begin, y_end) (horizontal edges already folded into them by setup); in each row the
+// span [x_left, x_right) is exact: for a non-horizontal edge E = a X + b Y + c >= 0 at the sample
+// centre X = 256x + 128 means, with N(y) = b (256y + 128) + c + 128a and D = 256|a|,
+//   a > 0 (left edge):  x >= -floor(N / D)        a < 0 (right edge):  x < floor(N / D) + 1
+// (this is [ceil(xl - 1/2), ceil(xr - 1/2)) with the top-left rule). floor(N / D) is walked from
+// row to row as an exact quotient/remainder pair (N grows by 256b per row), so only the first row
+// of a triangle in a tile divides. N, D are int64 (|N| < 2^51).
+// Depth: reversed-Z float from the plane, test >=, early (before any shader runs); draws with
+// discard ask the shader per 8 samples that passed, before depth is written.
+// Source: the span walk as in C. Hecker, "Perspective texture mapping", Game Developer 1995 (the
+// floor-divide stepper); edges and rule as in triangle_setup.h.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "raster/fixed_point.h"
+#include "raster/frame_state.h"
+#include "raster/interpolate.h"
+#include "shading/lanes.h"
+
+namespace specula::raster {
+
+namespace {
+
+// floor(N(y) / D) for one edge, stepped one row at a time.
+struct EdgeWalk {
+  int64_t q, r, dq, dr, d;
+  void start(int64_t n, int64_t step, int64_t den) {
+    d = den;
+    q = floor_div(n, d);
+    r = n - q * d;
+    dq = floor_div(step, d);
+    dr = step - dq * d;
+  }
+  void next_row() {
+    q += dq;
+    r += dr;
+    if (r >= d) {
+      r -= d;
+      ++q;
+    }
+  }
+};
+
+}  // namespace
+
+void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
+                    TileWorker::State& w) {
+  const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
+  const int tx1 = std::min(tx0 + kTileSize, frame.viewport.width);
+  const int ty1 = std::min(ty0 + kTileSize, frame.viewport.height);
+  const F8 minus_inf(-std::numeric_limits<float>::infinity());
+  for (int i = 0; i < kTileSamples + 8; i += 8) {
+    minus_inf.store(&w.depth[i]);
+    I8(kNoTriangle).store(&w.slot[i]);
+  }
+  const int nv = frame.desc.num_varyings;
+  const float ssaa = static_cast<float>(frame.desc.ssaa);
+  uint64_t passed = 0;
+
+  for (const uint32_t slot : frame.bins[tile]) {
+    const RasterTriangle& t = frame.triangles[slot];
+    const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
+    if (y_first >= y_last) continue;
+    const int x_min = std::max(t.x_begin, tx0), x_max = std::min(t.x_end, tx1);
+    EdgeWalk left[3], right[3];
+    int num_left = 0, num_right = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int64_t a = t.a[k], b = t.b[k];
+      if (a == 0) continue;  // horizontal: its rows were decided in setup
+      const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + t.c[k] + 128 * a;
+      if (a > 0)
+        left[num_left++].start(n, 256 * b, 256 * a);
+      else
+        right[num_right++].start(n, 256 * b, -256 * a);
+    }
+    const bool discard = t.discard && shader.discard != nullptr;
+    const I8 slot8(static_cast<int32_t>(slot));
+    const F8 zx(t.zx), x0(t.x0);
+    const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
+
+    for (int y = y_first; y < y_last; ++y) {
+      int64_t xl = x_min, xr = x_max;
+      for (int k = 0; k < num_left; ++k) {
+        xl = std::max(xl, -left[k].q);
+        left[k].next_row();
+      }
+      for (int k = 0; k < num_right; ++k) {
+        xr = std::min(xr, right[k].q + 1);
+        right[k].next_row();
+      }
+      if (xl >= xr) continue;
+      const float dy = (static_cast<float>(y) + 0.5f) - t.y0;
+      const F8 z_row = fma(F8(t.zy), F8(dy), F8(t.z0));
+      const int row = (y - ty0) * kTileSize - tx0;
+      for (int x = static_cast<int>(xl); x < xr; x += 8) {
+        const M8 in_span = M8::first(static_cast<int>(xr) - x);
+        const F8 dx = (F8(static_cast<float>(x)) + lane_x) - x0;
+        const F8 z = fma(zx, dx, z_row);
+        float* depth = &w.depth[row + x];
+        int32_t* ids = &w.slot[row + x];
+        const F8 old = F8::loadu(depth);
+        M8 pass = in_span & (z >= old);
+        if (none(pass)) continue;
+        if (discard) {
+          interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot8,
+                      I8(x) + I8::step(), I8(y), w.batch);
+          w.batch.mask = pass;
+          w.batch.draw = frame.draws[t.draw].draw_id;
+          pass = andnot(pass, shader.discard(shader.shader, w.batch));
+          if (none(pass)) continue;
+        }
+        passed += static_cast<uint64_t>(count(pass));
+        // Full-width read-modify-write: lanes past the span keep their values (the buffer has 8
+        // samples of padding after the last row).
+        select(pass, z, old).storeu(depth);
+        select(pass, slot8, I8::loadu(ids)).storeu(ids);
+      }
+    }
+  }
+  w.stats.samples_depth_passed += passed;
+}
+
+}  // namespace specula::raster

@@ -1,0 +1,78 @@
+// Stage 3, per tile: shade each visible sample once, in full batches of eight lanes. The
+// visibility buffer's samples are grouped by draw (triangle slots are in submission order, so a
+// tile's draws form a contiguous range; a counting sort groups them); lanes of a batch may come
+// from different triangles of one draw, their varyings gathered from each triangle's planes.
+// Source: C. Burns, W. Hunt, "The visibility buffer: a cache-friendly approach to deferred
+// shading", JCGT 2(2), 2013.
+#include <algorithm>
+
+#include "raster/frame_state.h"
+#include "raster/interpolate.h"
+#include "shading/lanes.h"
+
+namespace specula::raster {
+
+void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
+                TileWorker::State& w) {
+  const std::vector<uint32_t>& bin = frame.bins[tile];
+  if (bin.empty()) return;
+  const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
+  const uint32_t draw_first = frame.slot_draw[bin.front()], draw_last = frame.slot_draw[bin.back()];
+
+  // Visible samples, row-major within each draw.
+  std::vector<int32_t>& visible = w.visible;
+  visible.resize(kTileSamples + 8);
+  int num_visible = 0;
+  for (int i = 0; i < kTileSamples; i += 8) {
+    unsigned bits = (I8::load(&w.slot[i]) != I8(kNoTriangle)).bits();
+    while (bits) {
+      visible[num_visible++] = i + __builtin_ctz(bits);
+      bits &= bits - 1;
+    }
+  }
+  if (num_visible == 0) return;
+  std::vector<uint32_t>& group_start = w.group_count;
+  const uint32_t num_groups = draw_last - draw_first + 1;
+  if (num_groups > 1) {
+    group_start.assign(num_groups + 1, 0);
+    for (int i = 0; i < num_visible; ++i) ++group_start[frame.slot_draw[w.slot[visible[i]]] - draw_first + 1];
+    for (uint32_t g = 0; g < num_groups; ++g) group_start[g + 1] += group_start[g];
+    std::vector<int32_t> sorted(static_cast<std::size_t>(num_visible) + 8);
+    std::vector<uint32_t> fill(group_start.begin(), group_start.end() - 1);
+    for (int i = 0; i < num_visible; ++i)
+      sorted[fill[frame.slot_draw[w.slot[visible[i]]] - draw_first]++] = visible[i];
+    std::copy(sorted.begin(), sorted.begin() + num_visible, visible.begin());
+  } else {
+    group_start.assign({0, static_cast<uint32_t>(num_visible)});
+  }
+
+  const int nv = frame.desc.num_varyings;
+  const float ssaa = static_cast<float>(frame.desc.ssaa);
+  PixelBatch& batch = w.batch;
+  alignas(32) float rgb_lanes[3][8];
+  alignas(32) int32_t index_lanes[8];
+  for (uint32_t g = 0; g + 1 < group_start.size(); ++g) {
+    const int begin = static_cast<int>(group_start[g]), end = static_cast<int>(group_start[g + 1]);
+    if (begin == end) continue;
+    batch.draw = frame.draws[draw_first + g].draw_id;
+    for (int i = begin; i < end; i += 8) {
+      const int n = std::min(8, end - i);
+      for (int k = 0; k < 8; ++k) index_lanes[k] = visible[i + (k < n ? k : 0)];
+      const I8 sample = I8::load(index_lanes);
+      const I8 slot = gather(w.slot, sample);
+      const I8 x = (sample & I8(kTileSize - 1)) + I8(tx0);
+      static_assert(kTileSize == 64, "sample index = 64 * row + column");
+      const I8 y = srl(sample, 6) + I8(ty0);
+      interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot, x, y, batch);
+      batch.mask = M8::first(n);
+      F8 rgb[3];
+      shader.shade(shader.shader, batch, rgb);
+      for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
+      for (int k = 0; k < n; ++k)
+        for (int c = 0; c < 3; ++c) w.color[c][index_lanes[k]] = rgb_lanes[c][k];
+    }
+  }
+  w.stats.samples_shaded += static_cast<uint64_t>(num_visible);
+}
+
+}  // namespace specula::raster

@@ -1,0 +1,70 @@
+// Triangle setup, eight triangles at a time in lanes: signed area, culling, winding
+// normalisation, bounding box, exact integer edge equations with the top-left rule, and the
+// attribute planes (depth, 1/w, a/w for each varying) relative to the snapped first vertex.
+// Sources: J. Pineda, "A parallel algorithm for polygon rasterization", SIGGRAPH 1988 (edge
+// functions); Direct3D 10 rasterization rules (top-left); M. Olano, T. Greer, "Triangle scan
+// conversion using 2D homogeneous coordinates", 1997 (planes of a/w and 1/w).
+//
+// Formats: vertex positions are 24.8 fixed point in sample units (raster/snap.h), |X|,|Y| <= 2^23.
+// Edge function E(X, Y) = a*X + b*Y + c in units of 1/65536 sample^2: a, b are differences of
+// 24.8 coordinates (|a|, |b| <= 2^24 + 2, int32); c needs up to 2^49 (int64; computed in double,
+// exact below 2^53, so it is the same whichever endpoint of the edge it is computed from — a shared
+// edge is therefore bit-identical in both triangles, with opposite sign).
+// A sample centre (X, Y) = (256x + 128, 256y + 128) is covered when E >= 0 for all three edges; c
+// already carries the top-left rule (-1 on edges that are neither top nor left, so E = 0 there
+// fails).
+#pragma once
+
+#include <cstdint>
+
+#include "raster/frame.h"
+#include "raster/snap.h"
+
+namespace specula::raster {
+
+// What the rasterization pass needs of a triangle (winding normalised: interior E > 0).
+struct RasterTriangle {
+  int64_t c[3];  // edge constants, 1/65536 sample^2, top-left bias included
+  int32_t a[3];  // dE/dX per edge (1/256 sample units of X)
+  int32_t b[3];  // dE/dY per edge
+  // Samples that can be covered lie in [x_begin, x_end) x [y_begin, y_end), clamped to the grid;
+  // y is exact for horizontal edges (their rows are decided here, not per row).
+  int32_t x_begin, x_end, y_begin, y_end;
+  float x0, y0;       // snapped vertex 0 in samples: the origin of the planes
+  float z0, zx, zy;   // reversed-Z depth plane: z0 + zx*(x - x0) + zy*(y - y0), per sample
+  uint32_t draw;      // index of the draw in the frame
+  uint32_t discard;   // 1: the draw's shader discards (evaluated in the raster pass)
+};
+
+// Per triangle, the float planes the shading pass gathers (kPlaneStride(nv) floats):
+//   [0] x0 [1] y0 [2] front (1 or 0) [3..5] depth plane [6..8] 1/w plane, then for each varying
+//   (a/w at vertex 0, d/dx, d/dy); x, y in samples.
+inline constexpr int kPlaneX0 = 0, kPlaneY0 = 1, kPlaneFront = 2, kPlaneDepth = 3, kPlaneInvW = 6,
+                     kPlaneVaryings = 9;
+inline constexpr int plane_stride(int num_varyings) { return kPlaneVaryings + 3 * num_varyings; }
+
+// Post-transform vertices a batch reads (indexed by the triangle's vertex indices).
+struct SetupVertices {
+  const int32_t* x = nullptr;  // 24.8, snapped
+  const int32_t* y = nullptr;
+  const float* depth = nullptr;  // reversed-Z
+  const float* inv_w = nullptr;
+  const float* varyings = nullptr;  // num_varyings per vertex (not divided by w)
+  int num_varyings = 0;
+};
+
+struct SetupDraw {
+  Viewport viewport;
+  CullMode cull = CullMode::back;
+  bool front_ccw = true;
+  uint32_t draw = 0;
+  bool discard = false;
+};
+
+// Sets up `count` (1..8) triangles whose vertex indices are index[3i..3i+2] and writes triangle i
+// to raster[slot[i]] and planes[slot[i] * plane_stride]. Returns a bit per triangle that was kept
+// (not culled by facing, zero area or an empty sample box); the others' outputs are unspecified.
+unsigned setup_triangles(const SetupVertices& vertices, const uint32_t* index, const uint32_t* slot,
+                         int count, const SetupDraw& draw, RasterTriangle* raster, float* planes);
+
+}  // namespace specula::raster

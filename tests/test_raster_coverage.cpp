@@ -1,0 +1,160 @@
+// Coverage of the fast rasterizer equals the scalar half-space oracle, sample for sample.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "raster/frame.h"
+#include "tests/raster_test_helpers.h"
+#include "tests/support/oracle_rasterizer.h"
+
+namespace specula::test {
+namespace {
+
+using raster::CullMode;
+using raster::DrawInput;
+using raster::FrameDesc;
+
+// 256 x 128 samples: powers of two, so screen positions with few bits map to exact NDC and the
+// "on a pixel centre / tile border" cases are really on them. Tiles are 64 wide: 4 x 2 tiles.
+constexpr int kW = 256, kH = 128;
+
+glm::vec4 from_screen(double sx, double sy, double z_ndc, double w) {
+  const double nx = 2.0 * sx / kW - 1.0, ny = 1.0 - 2.0 * sy / kH;
+  return glm::vec4(static_cast<float>(nx * w), static_cast<float>(ny * w),
+                   static_cast<float>(z_ndc * w), static_cast<float>(w));
+}
+
+// Triangle `i` of a mix of hard cases (category i % 8).
+void random_triangle(std::mt19937& rng, int i, glm::vec4 out[3]) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  const double z = in(-0.95, 0.95);
+  switch (i % 8) {
+    case 0:  // generic, partly off screen, perspective w
+      for (int k = 0; k < 3; ++k) out[k] = from_screen(in(-30, kW + 30), in(-30, kH + 30), in(-0.9, 0.9), in(0.5, 4));
+      break;
+    case 1: {  // sliver: two vertices within half a sample
+      const double x = in(0, kW), y = in(0, kH);
+      out[0] = from_screen(x, y, z, 1);
+      out[1] = from_screen(x + in(-0.5, 0.5), y + in(-0.5, 0.5), z, 1);
+      out[2] = from_screen(in(-10, kW + 10), in(-10, kH + 10), z, 1);
+      break;
+    }
+    case 2: {  // needle: long and a fraction of a sample wide
+      const double x = in(0, kW), y = in(0, kH), a = in(0, 6.2832), len = in(20, 300);
+      const double ex = x + len * std::cos(a), ey = y + len * std::sin(a), wd = in(0.01, 1.0);
+      out[0] = from_screen(x, y, z, in(0.5, 2));
+      out[1] = from_screen(ex, ey, z, in(0.5, 2));
+      out[2] = from_screen(ex - wd * std::sin(a), ey + wd * std::cos(a), z, in(0.5, 2));
+      break;
+    }
+    case 3: {  // sub-sample
+      const double x = in(0, kW), y = in(0, kH);
+      for (int k = 0; k < 3; ++k) out[k] = from_screen(x + in(-1.2, 1.2), y + in(-1.2, 1.2), z, 1);
+      break;
+    }
+    case 4:  // huge, far outside the guard band (x/y clipping)
+      for (int k = 0; k < 3; ++k) out[k] = from_screen(in(-2e5, 2e5), in(-2e5, 2e5), z, in(0.5, 3));
+      break;
+    case 5:  // arbitrary clip space: crosses the near plane and w = 0, or lies behind the eye
+      for (int k = 0; k < 3; ++k)
+        out[k] = glm::vec4(in(-3, 3), in(-3, 3), in(-4, 2), in(-2, 3));
+      break;
+    case 6: {  // vertices on sample centres and on tile borders
+      auto pick = [&](int n) {
+        const int c = static_cast<int>(in(0, n / 64 + 1)) * 64;
+        return u(rng) < 0.5 ? c + 0.5 : static_cast<double>(static_cast<int>(in(0, n))) + 0.5 * (u(rng) < 0.5);
+      };
+      for (int k = 0; k < 3; ++k) out[k] = from_screen(pick(kW), pick(kH), z, 1);
+      break;
+    }
+    default: {  // axis-aligned right triangles on sample corners and centres
+      const double x = std::floor(in(-5, kW)), y = std::floor(in(-5, kH)) + 0.5 * (u(rng) < 0.5);
+      const double dx = std::floor(in(1, 40)), dy = std::floor(in(1, 40));
+      out[0] = from_screen(x, y, z, 1);
+      out[1] = from_screen(u(rng) < 0.5 ? x + dx : x, u(rng) < 0.5 ? y : y + dy, z, 1);
+      out[2] = from_screen(x + dx, y + dy, z, 1);
+      break;
+    }
+  }
+  if (u(rng) < 0.5) std::swap(out[1], out[2]);  // both windings
+}
+
+struct Batch {
+  std::vector<glm::vec4> positions;
+  std::vector<uint32_t> indices;
+  std::vector<DrawInput> draws;
+};
+
+Batch make_batch(std::mt19937& rng, int first, int count) {
+  Batch b;
+  b.positions.resize(3 * static_cast<std::size_t>(count));
+  b.indices.resize(b.positions.size());
+  for (int i = 0; i < count; ++i) random_triangle(rng, first + i, &b.positions[3 * i]);
+  for (std::size_t k = 0; k < b.indices.size(); ++k) b.indices[k] = static_cast<uint32_t>(k);
+  std::uniform_int_distribution<int> mode(0, 2), bit(0, 1);
+  for (int i = 0; i < count; ++i) {
+    DrawInput d;
+    d.positions = std::span(b.positions).subspan(3 * i, 3);
+    d.indices = std::span<const uint32_t>(b.indices).subspan(0, 3);
+    d.cull = static_cast<CullMode>(mode(rng));
+    d.front_ccw = bit(rng) != 0;
+    d.draw_id = static_cast<uint32_t>(i);
+    b.draws.push_back(d);
+  }
+  return b;
+}
+
+TEST(RasterCoverage, RandomTrianglesMatchOracleSampleForSample) {
+  std::mt19937 rng(12345);
+  constexpr int kTriangles = 12000, kPerFrame = 1000;
+  std::size_t total_samples = 0;
+  for (int first = 0; first < kTriangles; first += kPerFrame) {
+    const Batch b = make_batch(rng, first, kPerFrame);
+    for (const bool far : {true, false}) {
+      if (!far && first >= 2 * kPerFrame) continue;  // infinite far: fewer frames suffice
+      FrameDesc desc;
+      desc.width = kW, desc.height = kH, desc.far_plane = far;
+      const auto fast = record_coverage(desc, b.draws);
+      std::vector<std::pair<uint32_t, uint32_t>> oracle;
+      OracleOptions opt{kW, kH, far};
+      for (const DrawInput& d : b.draws)
+        for (const OracleSample& s : oracle_rasterize(d, opt))
+          oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * kW + s.x)});
+      std::sort(oracle.begin(), oracle.end());
+      ASSERT_EQ(fast.size(), oracle.size()) << "frame of triangles " << first << "+, far " << far;
+      for (std::size_t i = 0; i < fast.size(); ++i)
+        ASSERT_EQ(fast[i], oracle[i]) << "triangle " << first + static_cast<int>(fast[i].first)
+                                      << " sample " << fast[i].second;
+      total_samples += fast.size();
+    }
+  }
+  EXPECT_GT(total_samples, 100000u);  // the cases really draw something
+}
+
+// The visibility-buffer path (no discard) covers the same samples as the oracle's union.
+TEST(RasterCoverage, VisibilityPathCoversOracleUnion) {
+  std::mt19937 rng(777);
+  const Batch b = make_batch(rng, 0, 800);
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH;
+  raster::Frame frame(desc);
+  for (const DrawInput& d : b.draws) frame.add_draw(d);
+  frame.prepare();
+  std::vector<float> image(kW * kH * 4, -1.0f);
+  frame.render(VaryingShader{}, {raster::Target::Format::rgba32f_linear, image.data(), kW * 16});
+  std::vector<int> covered(kW * kH, 0);
+  for (const DrawInput& d : b.draws)
+    for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true})) covered[s.y * kW + s.x] = 1;
+  int n = 0;
+  for (int i = 0; i < kW * kH; ++i) {
+    ASSERT_EQ(image[4 * i + 3], covered[i] ? 1.0f : 0.0f) << "sample " << i % kW << "," << i / kW;
+    n += covered[i];
+  }
+  EXPECT_GT(n, kW * kH / 4);
+  EXPECT_EQ(frame.stats().samples_shaded, static_cast<uint64_t>(n));  // each visible sample once
+}
+
+}  // namespace
+}  // namespace specula::test
