@@ -30,6 +30,9 @@ constexpr uint32_t kGlbMagic = 0x46546C67;      // "glTF" little-endian
 constexpr uint32_t kGlbChunkJson = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
 
+// An accessor without a bufferView (all zeros, then sparse values) may not claim more elements.
+constexpr size_t kMaxUnbackedElements = size_t(1) << 24;
+
 // The only extension in extensionsRequired we can honour.
 const char* const kSupportedRequired[] = {"KHR_lights_punctual"};
 
@@ -199,6 +202,10 @@ class Importer {
   // at `offset` in buffer view `view_index`.
   const unsigned char* view_bytes(int view_index, size_t offset, size_t count, size_t element_size,
                                   size_t stride, const std::string& context) const;
+  // The validated bytes behind an accessor (nullptr when it has no bufferView or no elements);
+  // sets `stride`. Runs before anything is allocated for the accessor.
+  const unsigned char* backing_bytes(const tinygltf::Accessor& a, size_t element_size,
+                                     const std::string& where, size_t& stride) const;
   // The byte distance between elements in a view (its byteStride, or the element size).
   size_t element_stride(int view_index, size_t element_size, const std::string& context) const;
   template <class Decode>
@@ -543,19 +550,30 @@ void Importer::apply_sparse(int accessor_index, size_t element_size, Decode&& wr
   }
 }
 
+const unsigned char* Importer::backing_bytes(const tinygltf::Accessor& a, size_t element_size,
+                                            const std::string& where, size_t& stride) const {
+  if (a.bufferView < -1) fail(where + ": bufferView " + std::to_string(a.bufferView) + " is out of range");
+  if (a.bufferView == -1) {
+    // Zeros (plus sparse values): nothing in the file bounds the count, so a limit does.
+    if (a.count > kMaxUnbackedElements)
+      fail(where + " has no bufferView and " + std::to_string(a.count) + " elements (more than " +
+           std::to_string(kMaxUnbackedElements) + ")");
+    return nullptr;
+  }
+  if (a.count == 0) return nullptr;
+  stride = element_stride(a.bufferView, element_size, where);
+  return view_bytes(a.bufferView, a.byteOffset, a.count, element_size, stride, where);
+}
+
 int Importer::read_floats(int accessor_index, const AccessorRule& rule, std::vector<float>& out) const {
   const int components = check_accessor(accessor_index, rule);
   const tinygltf::Accessor& a = model_.accessors[size_t(accessor_index)];
   const std::string where = "accessor " + std::to_string(accessor_index) + " (" + rule.what + ")";
   const size_t element_size = size_t(component_size(a.componentType)) * size_t(components);
+  size_t stride = 0;
+  const unsigned char* src = backing_bytes(a, element_size, where, stride);  // before allocating
   out.assign(a.count * size_t(components), 0.0f);  // no bufferView: zeros (then sparse)
-  if (a.bufferView >= 0 && a.count > 0) {
-    const size_t stride = element_stride(a.bufferView, element_size, where);
-    const unsigned char* src = view_bytes(a.bufferView, a.byteOffset, a.count, element_size, stride, where);
-    decode_floats(a.componentType, src, stride, a.count, components, a.normalized, out.data());
-  } else if (a.bufferView < -1) {
-    fail(where + ": bufferView " + std::to_string(a.bufferView) + " is out of range");
-  }
+  if (src) decode_floats(a.componentType, src, stride, a.count, components, a.normalized, out.data());
   apply_sparse(accessor_index, element_size, [&](uint32_t dst, const unsigned char* src) {
     decode_floats(a.componentType, src, element_size, 1, components, a.normalized,
                   out.data() + size_t(dst) * size_t(components));
@@ -571,14 +589,10 @@ void Importer::read_indices(int accessor_index, std::vector<uint32_t>& out) cons
   const tinygltf::Accessor& a = model_.accessors[size_t(accessor_index)];
   const std::string where = "accessor " + std::to_string(accessor_index) + " (indices)";
   const size_t element_size = size_t(component_size(a.componentType));
+  size_t stride = 0;
+  const unsigned char* src = backing_bytes(a, element_size, where, stride);  // before allocating
   out.assign(a.count, 0u);
-  if (a.bufferView >= 0 && a.count > 0) {
-    const size_t stride = element_stride(a.bufferView, element_size, where);
-    const unsigned char* src = view_bytes(a.bufferView, a.byteOffset, a.count, element_size, stride, where);
-    decode_unsigned(a.componentType, src, stride, a.count, out.data());
-  } else if (a.bufferView < -1) {
-    fail(where + ": bufferView " + std::to_string(a.bufferView) + " is out of range");
-  }
+  if (src) decode_unsigned(a.componentType, src, stride, a.count, out.data());
   apply_sparse(accessor_index, element_size, [&](uint32_t dst, const unsigned char* src) {
     decode_unsigned(a.componentType, src, element_size, 1, out.data() + dst);
   });
