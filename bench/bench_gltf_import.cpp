@@ -1,0 +1,46 @@
+// glTF import speed: the ~1M-triangle MetalRoughSpheresNoTextures (target: under one second on
+// one core; the importer is single-threaded) and a small textured model (Duck), from the shared
+// models folder. Each iteration is a full import_gltf: file read, JSON parse, validation, decode.
+//   build/bin/bench_gltf_import --benchmark_repetitions=5
+// The models folder is ../shared/models beside the project, or $SPECULA_MODELS_DIR.
+#include "scene/gltf_import.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace {
+
+std::filesystem::path models_dir() {
+  if (const char* env = std::getenv("SPECULA_MODELS_DIR")) return env;
+  // This file is <project>/bench/bench_gltf_import.cpp; the models are <project>/../shared/models.
+  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "shared" / "models";
+}
+
+void import_model(benchmark::State& state, const char* relative) {
+  const std::filesystem::path file = models_dir() / relative;
+  if (!std::filesystem::exists(file)) {
+    state.SkipWithError(("model not found (set SPECULA_MODELS_DIR): " + file.string()).c_str());
+    return;
+  }
+  uint64_t triangles = 0;
+  for (auto _ : state) {
+    std::vector<std::string> warnings;
+    const specula::Scene scene = specula::import_gltf(file, {}, warnings);
+    triangles = specula::triangle_count(scene);
+    benchmark::DoNotOptimize(triangles);
+  }
+  state.counters["triangles"] = double(triangles);
+  state.counters["triangles_per_s"] =
+      benchmark::Counter(double(triangles), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK_CAPTURE(import_model, MetalRoughSpheresNoTextures,
+                  "MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(import_model, Duck, "Duck/glTF/Duck.gltf")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
