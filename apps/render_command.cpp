@@ -90,8 +90,18 @@ void run_render(const RenderArgs& a) {
   if (a.scene_index != -1 && is_builtin_scene_name(a.scene))
     throw Failure("--scene selects a scene inside a glTF file; built-in scene '" + a.scene +
                   "' has only one");
-  Scene scene = load_scene(a);
   const RenderOptions options = to_options(a);
+  try {
+    validate_render_options(options);  // before loading: bad values fail fast
+  } catch (const std::invalid_argument& e) {
+    throw Failure(e.what());
+  }
+  if (!a.info) {
+    if (a.output.empty()) throw Failure("no output file: give -o FILE (.png or .exr)");
+    image_format_for(a.output);
+    check_output_path(a.output);
+  }
+  Scene scene = load_scene(a);
   try {
     validate_render_options(scene, options);
   } catch (const std::invalid_argument& e) {

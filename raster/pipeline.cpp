@@ -240,6 +240,15 @@ void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat
 }  // namespace
 
 void validate_render_options(const Scene& scene, const RenderOptions& o) {
+  validate_render_options(o);
+  if (o.camera >= static_cast<int>(scene.cameras.size()) || o.camera < -1)
+    throw std::invalid_argument("camera " + std::to_string(o.camera) +
+                                " does not exist (the scene has " +
+                                std::to_string(scene.cameras.size()) +
+                                " camera(s), numbered from 0)");
+}
+
+void validate_render_options(const RenderOptions& o) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   if (o.width < 1 || o.width > raster::kMaxViewport)
     fail("width " + std::to_string(o.width) + " is outside 1.." + std::to_string(raster::kMaxViewport));
@@ -253,9 +262,6 @@ void validate_render_options(const Scene& scene, const RenderOptions& o) {
          std::to_string(raster::kMaxViewport) + " samples per side");
   if (o.threads < 1 || o.threads > 1024)
     fail("threads " + std::to_string(o.threads) + " is outside 1..1024");
-  if (o.camera >= static_cast<int>(scene.cameras.size()) || o.camera < -1)
-    fail("camera " + std::to_string(o.camera) + " does not exist (the scene has " +
-         std::to_string(scene.cameras.size()) + " camera(s), numbered from 0)");
   if (o.cosn != "auto" && !cosn::find_method(o.cosn)) {
     std::string names;
     for (const cosn::Method* m : cosn::all_methods()) names += (names.empty() ? "" : ", ") + std::string(m->name);

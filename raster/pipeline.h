@@ -77,6 +77,8 @@ glm::mat4 clip_from_object(const FrameCamera& camera, const Instance& instance);
 // Checks `options` against `scene` (sizes, ssaa, threads, camera index, cos^n name, tolerance);
 // throws std::invalid_argument naming the value and the problem. render_scene calls it first.
 void validate_render_options(const Scene& scene, const RenderOptions& options);
+// The checks that need no scene (everything but the camera index), for failing fast.
+void validate_render_options(const RenderOptions& options);
 
 // The method chosen for each material (what render_scene will use), without rendering.
 std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const RenderOptions& options);

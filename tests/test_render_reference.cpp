@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <vector>
 
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
@@ -78,6 +80,43 @@ TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
   for (size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
   EXPECT_LE(worst, 1);
   for (const MaterialChoice& c : b.result.materials) EXPECT_LE(c.bound_levels, 1.0) << c.material;
+}
+
+TEST(RenderReference, DefaultSceneDoesNotClipAndEverySphereIsDistinct) {
+  const Scene scene = builtin_scene("default");
+  RenderOptions o;
+  o.width = 640;
+  o.height = 360;
+  const Rgba8Image img = render_rgba8(scene, o);
+  int brightest = 0;
+  for (size_t i = 0; i < img.pixels.size(); i += 4)
+    for (int c = 0; c < 3; ++c) brightest = std::max<int>(brightest, img.pixels[i + c]);
+  EXPECT_LT(brightest, 255);
+  // Each sphere against each other one, over a 61x61 patch around its projected centre (inside
+  // its disc, with its highlights): some pixel differs clearly.
+  const FrameCamera camera = frame_camera(scene, o);
+  std::vector<glm::ivec2> centres;
+  for (const Instance& inst : scene.instances) {
+    const glm::vec4 clip = clip_from_object(camera, inst) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::ivec2 c(static_cast<int>((clip.x / clip.w + 1.0f) * 0.5f * o.width),
+                       static_cast<int>((1.0f - clip.y / clip.w) * 0.5f * o.height));
+    ASSERT_TRUE(c.x >= 30 && c.x + 30 < o.width && c.y >= 30 && c.y + 30 < o.height);
+    centres.push_back(c);
+  }
+  ASSERT_EQ(centres.size(), 12u);
+  const auto at = [&](glm::ivec2 p, int c) {
+    return static_cast<int>(img.pixels[(static_cast<size_t>(p.y) * o.width + p.x) * 4 + c]);
+  };
+  for (size_t a = 0; a < centres.size(); ++a)
+    for (size_t b = a + 1; b < centres.size(); ++b) {
+      int most = 0;
+      for (int dy = -30; dy <= 30; ++dy)
+        for (int dx = -30; dx <= 30; ++dx)
+          for (int c = 0; c < 3; ++c)
+            most = std::max(most, std::abs(at(centres[a] + glm::ivec2(dx, dy), c) -
+                                           at(centres[b] + glm::ivec2(dx, dy), c)));
+      EXPECT_GE(most, 16) << "spheres " << a << " and " << b;
+    }
 }
 
 }  // namespace
