@@ -12,8 +12,10 @@ namespace specula::cosn {
 
 namespace {
 // Table order: the references first, then roughly from most to least accurate.
-const std::array<const Method*, 5> kMethods = {
-    &kExact, &kExp2PolyPrecise, &kExp2PolyMid, &kExp2PolyFast, &kSchlick,
+const std::array<const Method*, 13> kMethods = {
+    &kExact,          &kPowFloat, &kSquareMultiply, &kExp2PolyPrecise, &kExp2PolyMid,
+    &kExp2PolyFast,   &kLimitCorrected, &kLimit, &kLimitK8, &kLimitK4, &kSg, &kTable,
+    &kSchlick,
 };
 }  // namespace
 
@@ -34,7 +36,11 @@ double reference(double x, double n) {
 namespace detail {
 
 double sampled_max_error(double n, double (*f)(const Prepared& p, double x), const Prepared& p) {
-  auto err = [&](double x) { return std::abs(f(p, x) - reference(x, n)); };
+  // At x <= 0 and x >= 1 the contract, not the model, gives the value.
+  auto err = [&](double x) {
+    const double y = x <= 0.0 ? 0.0 : x >= 1.0 ? 1.0 : f(p, x);
+    return std::abs(y - reference(x, n));
+  };
   // Samples: uniform in x, and log-spaced in 1 - x from 1 down to 2^-26 (where x^n changes
   // fastest for large n).
   constexpr int kUniform = 2048, kNearOne = 2048;

@@ -57,5 +57,5 @@ double sampled_max_error(double n, double (*f)(const Prepared& p, double x), con
 namespace specula::cosn {
 // The method objects (one family per .cpp), listed in order by cosn.cpp.
 extern const Method kExact, kPowFloat, kSquareMultiply, kSchlick, kLimit, kLimitK4, kLimitK8,
-    kLimit2, kSg, kExp2PolyFast, kExp2PolyMid, kExp2PolyPrecise, kTable;
+    kLimitCorrected, kSg, kExp2PolyFast, kExp2PolyMid, kExp2PolyPrecise, kTable;
 }  // namespace specula::cosn

@@ -1,0 +1,79 @@
+// table: x^n from a per-exponent table with linear interpolation.
+//
+// Formula: 256 equal intervals on [x0, 1], x0 = 2^(-25/n) for n >= 1 (below it x^n < 2^-25 and
+// the flush returns 0) and x0 = 0 for n < 1; entries v_j = x_j^n and slopes v_(j+1) - v_j in
+// float; y = v_j + s_j * frac, one gather each.
+// Source: the classic lookup table with linear interpolation (e.g. Bishop & Weimer, "Fast
+// Phong Shading", SIGGRAPH 1986, tabulate the power; here per material).
+// Cost: ~2 gathers + 6 ops (~3 ns per eight lanes), 2 KiB per prepared exponent.
+// Measured max abs error (specula cosn accuracy): 1.7e-2 (n = 0.5, the sqrt-like start),
+// 1e-5..5e-4 for n in [2, 1000] (grows with n: the interval is 1.7% of [0,1] at n = 1000).
+// Certified bound: on each interval the chord error of the convex/concave x^n is maximal where
+// f'(x) = chord slope (computed exactly in prepare), plus float rounding of the entries (2^-25),
+// of the index arithmetic (3u relative of t, times the slope: 3u n (1 - x0)), of the fma
+// (2^-25), and the flush. Valid for every x and n in [0, 10000].
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "shading/cosn/method_support.h"
+
+namespace specula::cosn {
+namespace {
+
+constexpr int kIntervals = 256;
+
+Prepared prepare_table(double n) {
+  Prepared p = detail::prepared_for(kTable, n);
+  const double nc = detail::clamp_exponent(n);
+  // The grid is defined by the float constants eval uses, so that only the index arithmetic
+  // rounds: x_j = x0 + j * h with x0 and 1/h as floats.
+  const float x0 = nc >= 1.0 ? static_cast<float>(std::exp2(-25.0 / nc)) : 0.0f;
+  const float inv_h = static_cast<float>(kIntervals / (1.0 - x0));
+  const double h = 1.0 / inv_h;
+  auto table = std::make_shared<std::vector<float>>(2 * kIntervals + 2);
+  std::vector<double> v(kIntervals + 1);
+  for (int j = 0; j <= kIntervals; ++j) v[j] = std::pow(x0 + j * h, nc);  // pow(0, 0) = 1
+  double chord = 0.0;
+  for (int j = 0; j < kIntervals; ++j) {
+    (*table)[j] = static_cast<float>(v[j]);
+    (*table)[kIntervals + 1 + j] = static_cast<float>(v[j + 1] - v[j]);
+    // Max |x^n - chord| on [a, a + h]: where n x^(n-1) = slope (x^n is convex or concave).
+    const double a = x0 + j * h, slope = (v[j + 1] - v[j]) / h;
+    if (nc != 0.0 && nc != 1.0 && slope > 0.0) {
+      double xs = std::pow(slope / nc, 1.0 / (nc - 1.0));
+      xs = std::clamp(xs, a, a + h);
+      chord = std::max(chord, std::abs(std::pow(xs, nc) - (v[j] + slope * (xs - a))));
+    }
+  }
+  (*table)[kIntervals] = static_cast<float>(v[kIntervals]);
+  (*table)[2 * kIntervals + 1] = 0.0f;
+  p.table = table;
+  p.k = kIntervals;
+  p.c[0] = x0;
+  p.c[1] = inv_h;
+  const double u = detail::kUnitRoundoff;
+  p.bound = (chord + 2 * 0x1p-25 + 3 * u * nc * (1.0 - x0) + 2 * u) * (1.0 + 1e-6) +
+            detail::kFlushError;
+  return p;
+}
+
+F8 eval_table(const Prepared& p, F8 x) {
+  const float* values = p.table->data();
+  const float* slopes = values + kIntervals + 1;
+  // t in [0, kIntervals] (NaN -> 0 via max's second operand), j = floor(t) in [0, kIntervals].
+  const F8 t = min(max((x - F8(p.c[0])) * F8(p.c[1]), F8(0.0f)), F8(static_cast<float>(kIntervals)));
+  const F8 j = floor(t);
+  const I8 idx = to_int(j);
+  const F8 y = fma(gather(slopes, idx), t - j, gather(values, idx));
+  return detail::apply_contract(x, y);
+}
+
+}  // namespace
+
+const Method kTable{"table", "lerp in a 256-interval table of x^n on [2^(-25/n), 1]",
+                    "lookup table with lerp (Bishop & Weimer 1986)", 3.0, prepare_table,
+                    eval_table};
+
+}  // namespace specula::cosn
