@@ -21,3 +21,7 @@ if(SLEEF_LIBRARY AND SLEEF_INCLUDE_DIR)
   target_include_directories(specula_cli PRIVATE ${SLEEF_INCLUDE_DIR})
   target_link_libraries(specula_cli PRIVATE ${SLEEF_LIBRARY})
 endif()
+# glibc's vector math library: the libmvec powf peer of `specula cosn bench` (AVX2 build only).
+if(SPECULA_SIMD STREQUAL "avx2")
+  target_link_libraries(specula_cli PRIVATE mvec)
+endif()

@@ -1,0 +1,83 @@
+// The cosn contract (DESIGN.md, cosn.h) on special inputs, for every method: finite results in
+// [0, 1]; 0 for x <= 0, -0 and NaN; 1 for x >= 1 and +inf when n > 0; results below 2^-24 are 0;
+// n clamped to [0, 10000], fractional n and n in [0, 1) included; IEEE and FTZ/DAZ modes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "shading/cosn/cosn.h"
+
+namespace specula::cosn {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+const double kExponents[] = {0.0, 1e-3, 0.25, 0.5, 0.999, 1.0, 1.5, 2.0, 7.3, 64.0,
+                             1000.0, 4096.5, 10000.0, 20000.0, -3.0, std::nan("")};
+
+void check_contract(const Method& m, double n) {
+  const Prepared p = prepare(m, n);
+  const float special[] = {-0.0f, 0.0f, -1.0f, -kInf, std::nanf(""), -std::nanf(""),
+                           0x1p-149f, 0x1p-130f, 0x1.fffffep-127f, 0x1p-126f,
+                           1.0f, 1.5f, kInf, 3e38f, 0.5f, 0.999f, 1e-20f, 0.9999999f};
+  for (float x : special) {
+    const float y = eval(p, F8(x))[0];
+    SCOPED_TRACE(::testing::Message() << m.name << " n=" << n << " x=" << x << " -> " << y);
+    EXPECT_TRUE(std::isfinite(y));
+    EXPECT_GE(y, 0.0f);
+    EXPECT_LE(y, 1.0f);
+    EXPECT_TRUE(y == 0.0f || y >= 0x1p-24f) << "result below 2^-24 not flushed";
+    if (!(x > 0.0f)) {
+      EXPECT_EQ(y, 0.0f);
+    }
+    if (x >= 1.0f) {
+      EXPECT_EQ(y, 1.0f);
+    }
+  }
+  EXPECT_GE(p.n, 0.0f);
+  EXPECT_LE(p.n, 10000.0f);
+}
+
+TEST(CosnContract, SpecialInputsGiveFiniteResultsInUnitIntervalIeee) {
+  ScopedFlushDenormals ieee(false);
+  for (const Method* m : all_methods())
+    for (double n : kExponents) check_contract(*m, n);
+}
+
+TEST(CosnContract, SpecialInputsGiveFiniteResultsInUnitIntervalFtz) {
+  ScopedFlushDenormals ftz(true);
+  for (const Method* m : all_methods())
+    for (double n : kExponents) check_contract(*m, n);
+}
+
+TEST(CosnContract, LanesAreIndependent) {
+  // Mixed special and ordinary inputs in one register give the same per-lane results.
+  alignas(32) const float xs[8] = {0.5f, std::nanf(""), 0.9f, -1.0f, kInf, 0.99f, 0x1p-140f, 1.0f};
+  for (const Method* m : all_methods()) {
+    const Prepared p = prepare(*m, 12.5);
+    const F8 y = eval(p, F8::load(xs));
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(y[i], eval(p, F8(xs[i]))[0]) << m->name << " lane " << i;
+  }
+}
+
+TEST(CosnContract, ExponentIsClampedToTenThousand) {
+  for (const Method* m : all_methods()) {
+    EXPECT_EQ(prepare(*m, 20000).n, 10000.0f) << m->name;
+    EXPECT_EQ(prepare(*m, -5).n, 0.0f) << m->name;
+    EXPECT_EQ(prepare(*m, 20000).bound, prepare(*m, 10000).bound) << m->name;
+  }
+}
+
+TEST(CosnContract, RegistryFindsEveryMethodByName) {
+  EXPECT_GE(all_methods().size(), 12u);
+  for (const Method* m : all_methods()) {
+    EXPECT_EQ(find_method(m->name), m);
+    EXPECT_FALSE(m->formula.empty());
+    EXPECT_FALSE(m->source.empty());
+    EXPECT_GT(m->nominal_ns, 0.0);
+  }
+  EXPECT_EQ(find_method("no-such-method"), nullptr);
+}
+
+}  // namespace
+}  // namespace specula::cosn

@@ -1,0 +1,85 @@
+// The component bounds the certified exp2-poly bounds are built from: the float evaluation of
+// each log2 polynomial over EVERY float of its reduced range [sqrt(1/2), sqrt(2)), and of each
+// exp2 polynomial on a dense grid of [-1/2, 1/2], stay within the script's exact-arithmetic
+// error plus the 2u Horner slack that exp2_poly.cpp adds. And the script reproduces the header.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "shading/cosn/cosn_coefficients.h"
+#include "shading/cosn/exp2_log2.h"
+
+namespace specula::cosn {
+namespace {
+namespace k = coefficients;
+constexpr double kSlack = 2.0 * detail::kUnitRoundoff;
+
+template <std::size_t N>
+double log2_max_rel_error(const float (&q)[N]) {
+  double worst = 0.0;
+  alignas(32) float m[8];
+  float x = std::sqrt(0.5f);
+  const float end = std::sqrt(2.0f);
+  while (x < end) {
+    for (float& v : m) {
+      v = x < end ? x : 1.5f;
+      x = std::nextafter(x, 2.0f);
+    }
+    const F8 y = detail::log2_poly(F8::load(m), q);
+    for (int i = 0; i < 8; ++i) {
+      const double exact = std::log2(static_cast<double>(m[i]));
+      if (exact != 0.0) worst = std::max(worst, std::abs(y[i] / exact - 1.0));
+    }
+  }
+  return worst;
+}
+
+template <std::size_t N>
+double exp2_max_rel_error(const float (&p)[N]) {
+  double worst = 0.0;
+  constexpr int kPoints = 1 << 18;
+  for (int i = 0; i <= kPoints; i += 8) {
+    alignas(32) float f[8];
+    for (int l = 0; l < 8; ++l) f[l] = static_cast<float>(-0.5 + static_cast<double>(i + l) / kPoints);
+    const F8 y = detail::horner(p, F8::load(f));
+    for (int l = 0; l < 8; ++l)
+      worst = std::max(worst, std::abs(y[l] / std::exp2(static_cast<double>(f[l])) - 1.0));
+  }
+  return worst;
+}
+
+TEST(CosnPolynomials, Log2RelativeErrorWithinFittedBoundOnEveryFloat) {
+  EXPECT_LE(log2_max_rel_error(k::kLog2Q2), k::kLog2Q2RelError + kSlack);
+  EXPECT_LE(log2_max_rel_error(k::kLog2Q4), k::kLog2Q4RelError + kSlack);
+  EXPECT_LE(log2_max_rel_error(k::kLog2Q7), k::kLog2Q7RelError + kSlack);
+}
+
+TEST(CosnPolynomials, Exp2RelativeErrorWithinFittedBound) {
+  EXPECT_LE(exp2_max_rel_error(k::kExp2P3), k::kExp2P3RelError + kSlack);
+  EXPECT_LE(exp2_max_rel_error(k::kExp2P4), k::kExp2P4RelError + kSlack);
+  EXPECT_LE(exp2_max_rel_error(k::kExp2P5), k::kExp2P5RelError + kSlack);
+}
+
+TEST(CosnPolynomials, Log2OfSubnormalsAndPowersOfTwoIsExactInTheExponent) {
+  for (int e = -149; e <= 0; e += 7) {
+    const float x = std::ldexp(1.0f, e);
+    EXPECT_NEAR(detail::log2_poly(F8(x), k::kLog2Q7)[0], e, 1e-4) << "x = 2^" << e;
+  }
+}
+
+TEST(CosnPolynomials, FitScriptReproducesTheCommittedCoefficients) {
+  const std::string python = "/usr/bin/python3";
+  if (std::system((python + " -c 'import numpy' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "Debian python3 with numpy not found";
+  // This file is tests/test_cosn_polynomials.cpp (CMake compiles it by absolute path).
+  const auto root = std::filesystem::path(__FILE__).parent_path().parent_path();
+  const std::string script = (root / "scripts" / "fit_cosn.py").string();
+  EXPECT_EQ(std::system((python + " " + script + " --check").c_str()), 0);
+}
+
+}  // namespace
+}  // namespace specula::cosn
