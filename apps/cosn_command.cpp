@@ -142,12 +142,14 @@ void setup_cosn(CLI::App& app) {
   CLI::App* acc = cosn->add_subcommand(
       "accuracy", "Max/mean abs error and certified bound of each method per n, against double "
                   "std::pow (2^20+1 uniform x in [0,1] plus every float in [0.99, 1])");
-  acc->add_option("--n", accuracy.n, "Comma-separated exponents in [0, 10000] (default 0.5,1,2,5,8,16,32,64,128,256,512,1000)");
+  static CLI::Option* acc_n = nullptr;
+  static CLI::Option* bench_n = nullptr;
+  acc_n = acc->add_option("--n", accuracy.n, "Comma-separated exponents in [0, 10000] (default 0.5,1,2,5,8,16,32,64,128,256,512,1000)");
   acc->add_option("--methods", accuracy.methods, "Comma-separated method names, or all")->capture_default_str();
   acc->add_option("--csv", accuracy.csv, "Also write the table as CSV to FILE");
   acc->callback([] {
     const auto methods = cosn_cli::parse_methods(accuracy.methods);
-    const auto ns = accuracy.n.empty() ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(accuracy.n);
+    const auto ns = acc_n->count() == 0 ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(accuracy.n);
     if (!accuracy.csv.empty()) cosn_cli::require_writable_file(accuracy.csv);
     cosn_cli::run_accuracy(methods, ns, accuracy.csv);
   });
@@ -155,7 +157,7 @@ void setup_cosn(CLI::App& app) {
   CLI::App* ben = cosn->add_subcommand(
       "bench", "ns per eight lanes of each method and n beside powf, libmvec, SLEEF (Google "
                "Benchmark); lobe and uniform inputs; IEEE and FTZ modes; speed-up columns");
-  ben->add_option("--n", bench.n, "Comma-separated exponents in [0, 10000] (default as accuracy)");
+  bench_n = ben->add_option("--n", bench.n, "Comma-separated exponents in [0, 10000] (default as accuracy)");
   ben->add_option("--methods", bench.methods, "Comma-separated method names, or all")->capture_default_str();
   ben->add_option("--min-time", bench.min_time, "Seconds per measurement (Google Benchmark min time)")
       ->capture_default_str()
@@ -163,7 +165,7 @@ void setup_cosn(CLI::App& app) {
   ben->add_option("--csv", bench.csv, "Also write the table as CSV to FILE");
   ben->callback([] {
     const auto methods = cosn_cli::parse_methods(bench.methods);
-    const auto ns = bench.n.empty() ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(bench.n);
+    const auto ns = bench_n->count() == 0 ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(bench.n);
     if (!bench.csv.empty()) cosn_cli::require_writable_file(bench.csv);
     cosn_cli::run_bench(methods, ns, bench.min_time, bench.csv);
   });
