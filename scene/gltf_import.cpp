@@ -31,7 +31,11 @@ constexpr uint32_t kGlbChunkJson = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
 
 // An accessor without a bufferView (all zeros, then sparse values) may not claim more elements.
-constexpr size_t kMaxUnbackedElements = size_t(1) << 24;
+constexpr size_t kMaxUnbackedElements = size_t(1) << 22;
+
+// World-space coordinates (and transform elements) beyond this are refused as "huge": float
+// clip-space arithmetic on them would overflow or lose every bit of sub-pixel precision.
+constexpr double kMaxCoordinate = 1e15;
 
 // The only extension in extensionsRequired we can honour.
 const char* const kSupportedRequired[] = {"KHR_lights_punctual"};
@@ -269,6 +273,15 @@ Scene Importer::run(const GltfImportOptions& options) {
   if (textured_materials_ > 0)
     warnings_.push_back(std::to_string(textured_materials_) +
                         " material(s) have textures, which are not applied yet: their factors are used");
+  const Bounds bounds = world_bounds(scene_);
+  if (!bounds.empty()) {
+    double largest = 0.0;
+    for (int i = 0; i < 3; ++i)
+      largest = std::max({largest, std::abs(double(bounds.min[i])), std::abs(double(bounds.max[i]))});
+    if (!(largest <= kMaxCoordinate))
+      fail("world coordinates reach " + std::to_string(largest) + ", beyond the supported " +
+           std::to_string(kMaxCoordinate));
+  }
   if (scene_.lights.empty()) {
     add_default_light_rig();
     warnings_.push_back("the file has no lights: added the default light rig (3 directional lights)");
@@ -299,6 +312,11 @@ void Importer::visit_nodes(const std::vector<int>& roots) {
     visited[size_t(p.node)] = true;
     const tinygltf::Node& node = model_.nodes[size_t(p.node)];
     const glm::dmat4 world = p.parent * local_matrix(p.node);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!(std::abs(world[c][r]) <= kMaxCoordinate))
+          fail("node " + std::to_string(p.node) + ": its world transform has an element beyond " +
+               std::to_string(kMaxCoordinate) + " (huge scale or translation)");
     if (node.mesh >= 0) place_mesh(node.mesh, world);
     if (node.camera >= 0) place_camera(node.camera, world);
     const auto light = node.extensions.find("KHR_lights_punctual");

@@ -249,6 +249,25 @@ TEST(GltfMalformed, BadNodeTransformsAreReported) {
   expect_error(g.write_gltf(dir.path, "rotation"), "zero quaternion");
 }
 
+TEST(GltfMalformed, HugeCoordinatesAreReported) {
+  TempDir dir;
+  GltfBuilder g;
+  const int pos = g.positions({{0, 0, 0}, {1e30f, 0, 0}, {0, 1, 0}});
+  g.mesh(R"("attributes": {"POSITION": )" + std::to_string(pos) + "}");
+  g.node(R"("mesh": 0)");
+  expect_error(g.write_gltf(dir.path, "hugeposition"), "world coordinates reach");
+  g = one_triangle();
+  g.nodes[0] = R"({"mesh": 0, "scale": [1e200, 1, 1]})";
+  expect_error(g.write_gltf(dir.path, "hugescale"), "huge scale");
+}
+
+TEST(GltfMalformed, UnbackedAccessorWithAHugeCountIsReported) {
+  TempDir dir;
+  GltfBuilder g = one_triangle();
+  g.accessors[0] = R"({"componentType": 5126, "count": 1000000000, "type": "VEC3"})";
+  expect_error(g.write_gltf(dir.path, "unbacked"), "no bufferView");
+}
+
 // GLB: 12-byte header (magic, version, length), then (length, type) chunk headers.
 std::vector<uint8_t> patched_glb(size_t at, uint32_t value) {
   std::vector<uint8_t> b = one_triangle().glb();
