@@ -25,3 +25,10 @@ endif()
 if(SPECULA_SIMD STREQUAL "avx2")
   target_link_libraries(specula_cli PRIVATE mvec)
 endif()
+
+# Chart scripts run by the CLI (apps/python_script.h finds them in <bin>/../share/specula).
+file(GLOB SPECULA_CHART_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/plot_*.py)
+foreach(script ${SPECULA_CHART_SCRIPTS})
+  get_filename_component(name ${script} NAME)
+  configure_file(${script} ${CMAKE_BINARY_DIR}/share/specula/${name} COPYONLY)
+endforeach()

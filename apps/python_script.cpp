@@ -1,0 +1,48 @@
+#include "apps/python_script.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "apps/command.h"
+
+namespace specula::cli {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool has_matplotlib(const std::string& python) {
+  const std::string probe = quoted(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+  return std::system(probe.c_str()) == 0;
+}
+
+}  // namespace
+
+PythonScript find_python_script(const std::string& name) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path script = exe.parent_path().parent_path() / "share" / "specula" / name;
+  if (ec || !std::filesystem::is_regular_file(script))
+    throw Failure("chart script '" + script.string() + "' not found (it is installed beside the program)");
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("SPECULA_PYTHON")) candidates.emplace_back(env);
+  if (::access("/usr/bin/python3", X_OK) == 0) candidates.emplace_back("/usr/bin/python3");
+  candidates.emplace_back("python3");
+  for (const std::string& python : candidates)
+    if (has_matplotlib(python)) return PythonScript{python, script};
+  throw Failure("charts need Python 3 with matplotlib (Debian: apt-get install python3-matplotlib; "
+                "or set SPECULA_PYTHON)");
+}
+
+void PythonScript::run(const std::vector<std::string>& args) const {
+  std::string command = quoted(interpreter.string()) + " " + quoted(script.string());
+  for (const std::string& a : args) command += " " + quoted(a);
+  if (std::system(command.c_str()) != 0)
+    throw Failure("chart script '" + script.filename().string() + "' failed");
+}
+
+}  // namespace specula::cli
