@@ -1,0 +1,75 @@
+// `--cosn auto` (issue 5): the cheapest method whose certified bound keeps every 8-bit level
+// within the tolerance. The property: the auto render differs from the exact-pow render of the
+// same frame by at most the tolerance (1 level), on the default scene and on every shared model;
+// and auto really picks something cheaper than exact where it can.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "raster/pipeline.h"
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_import.h"
+#include "tests/support/paths.h"
+
+namespace specula {
+namespace {
+
+int max_difference(const Rgba8Image& a, const Rgba8Image& b) {
+  int d = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    if (i % 4 != 3) d = std::max(d, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+  return d;
+}
+
+// Renders with exact and with auto; returns the max 8-bit difference; records auto's choices.
+int auto_vs_exact(const Scene& scene, RenderOptions o, std::vector<MaterialChoice>* choices = nullptr) {
+  o.cosn = "exact";
+  const Rgba8Image exact = render_rgba8(scene, o);
+  o.cosn = "auto";
+  o.tolerance = 1.0;
+  const Rgba8Image fast = render_rgba8(scene, o);
+  if (choices) *choices = fast.result.materials;
+  return max_difference(exact, fast);
+}
+
+TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
+  const Scene scene = builtin_scene("default");
+  for (const char* model : {"phong", "blinn"}) {
+    RenderOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.overrides.has_model = true;
+    o.overrides.model = std::string(model) == "phong" ? ShadingModel::phong : ShadingModel::blinn;
+    std::vector<MaterialChoice> choices;
+    EXPECT_LE(auto_vs_exact(scene, o, &choices), 1) << model;
+    ASSERT_FALSE(choices.empty());
+    const bool all_exact = std::all_of(choices.begin(), choices.end(),
+                                       [](const MaterialChoice& c) { return c.method == "exact"; });
+    EXPECT_FALSE(all_exact) << "auto never picked a cheaper method than exact";
+    for (const MaterialChoice& c : choices) EXPECT_LE(c.bound_levels, 1.0) << c.material;
+  }
+}
+
+TEST(CosnAuto, EverySharedModelStaysWithinOneLevelOfExact) {
+  SPECULA_REQUIRE_MODELS();
+  int models = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::models_dir())) {
+    const auto& p = entry.path();
+    if (p.extension() != ".gltf" || p.parent_path().filename() != "glTF") continue;
+    std::vector<std::string> warnings;
+    const Scene scene = import_gltf(p, GltfImportOptions{}, warnings);
+    RenderOptions o;
+    o.width = 160;
+    o.height = 120;
+    EXPECT_LE(auto_vs_exact(scene, o), 1) << p.filename();
+    ++models;
+  }
+  EXPECT_GT(models, 20) << "expected the Khronos sample models in " << test::models_dir();
+}
+
+}  // namespace
+}  // namespace specula
