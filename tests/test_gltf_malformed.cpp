@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace specula {
@@ -28,7 +26,6 @@ void expect_error(const std::filesystem::path& file, const std::string& problem,
     ADD_FAILURE() << file << " loaded, but should fail with \"" << problem << "\"";
   } catch (const SceneLoadError& e) {
     const std::string what = e.what();
-    if (std::getenv("SPECULA_PRINT_ERRORS")) std::printf("%s\n", what.c_str());
     EXPECT_NE(what.find(file.filename().string()), std::string::npos) << what;
     EXPECT_NE(what.find(problem), std::string::npos) << "expected \"" << problem << "\" in: " << what;
     EXPECT_EQ(e.file(), file);
