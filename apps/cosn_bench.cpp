@@ -42,7 +42,7 @@ class Collector : public benchmark::BenchmarkReporter {
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      ns[r.benchmark_name()] = r.GetAdjustedRealTime() / kVectors;
+      ns[r.run_name.function_name] = r.GetAdjustedCPUTime() / kVectors;
       std::fprintf(stderr, "\rcosn bench: %d/%d", ++done_, total_);
     }
   }
@@ -115,8 +115,8 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
   benchmark::ClearRegisteredBenchmarks();
   std::fprintf(stderr, "\n");
 
-  std::printf("cos^n bench: ns per eight lanes (Google Benchmark, min time %.3g s per entry, one "
-              "thread, %s lanes); xPEER = PEER ns / method ns\n",
+  std::printf("cos^n bench: ns per eight lanes (Google Benchmark CPU time, min time %.3g s per "
+              "entry, one thread, %s lanes); xPEER = PEER ns / method ns\n",
               min_time, kLaneIsa);
   for (const PowPeer& peer : peers) std::printf("  %-10s %s\n", peer.name, peer.detail);
   std::string table = "method,n,input,mode,ns_per_8";

@@ -1,7 +1,7 @@
 // The component bounds the certified exp2-poly bounds are built from: the float evaluation of
 // each log2 polynomial over EVERY float of its reduced range [sqrt(1/2), sqrt(2)), and of each
 // exp2 polynomial on a dense grid of [-1/2, 1/2], stay within the script's exact-arithmetic
-// error plus the 2u Horner slack that exp2_poly.cpp adds. And the script reproduces the header.
+// error plus the 2u slack (detail::kPolySlack) the bounds add. And the script reproduces the header.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,7 @@
 namespace specula::cosn {
 namespace {
 namespace k = coefficients;
-constexpr double kSlack = 2.0 * detail::kUnitRoundoff;
+constexpr double kSlack = detail::kPolySlack;
 
 template <std::size_t N>
 double log2_max_rel_error(const float (&q)[N]) {

@@ -20,6 +20,10 @@
 
 namespace specula::cosn::detail {
 
+// Float rounding allowed on top of each polynomial's exact-arithmetic error (cosn_coefficients.h)
+// when its evaluation below is used in a bound; tests/test_cosn_polynomials.cpp checks it.
+inline constexpr double kPolySlack = 2.0 * kUnitRoundoff;
+
 // Horner with explicit fma; c lowest order first.
 template <std::size_t N>
 inline F8 horner(const float (&c)[N], F8 r) {
@@ -33,21 +37,29 @@ inline F8 horner(const float (&c)[N], F8 r) {
 // Other inputs give a finite or NaN value that apply_contract masks.
 template <std::size_t NQ>
 inline F8 log2_poly(F8 x, const float (&q)[NQ]) {
+  // Subnormal x (only matters for n < 0.2, where x^n can exceed 2^-24): scaled by 2^24 on a
+  // branch that is almost never taken, to keep the common path short.
+  F8 e_offset = F8::zero();
   const M8 subnormal = x < F8(0x1p-126f);
-  x = select(subnormal, x * F8(0x1p24f), x);
+  if (any(subnormal)) {
+    x = select(subnormal, x * F8(0x1p24f), x);
+    e_offset = mask_to_zero(subnormal, F8(24.0f));
+  }
   const I8 bits = as_int(x);
   // k = floor(log2(x / sqrt(1/2))): the exponent that puts m in [sqrt(1/2), sqrt(2)).
   const I8 k = (bits - I8(0x3f3504f3)) >> 23;
   const F8 m = as_float(bits - (k << 23));
-  const F8 e = to_float(k) - mask_to_zero(subnormal, F8(24.0f));
+  const F8 e = to_float(k) - e_offset;
   const F8 r = m - F8(1.0f);
   return fma(r, horner(q, r), e);
 }
 
-// 2^t for t clamped to [-25, 0], with the relative error of P plus the Horner rounding.
+// 2^t for t clamped to [-25, +inf), with the relative error of P plus the Horner rounding.
 template <std::size_t NP>
 inline F8 exp2_poly_clamped(F8 t, const float (&p)[NP]) {
-  t = min(max(t, F8(-25.0f)), F8(0.0f));  // NaN -> -25 (max returns its second operand)
+  // NaN -> -25 (max returns its second operand). t > 0 only for x > 1, which the contract
+  // replaces by 1, so there is no upper clamp.
+  t = max(t, F8(-25.0f));
   const F8 i = round(t);
   const F8 f = t - i;  // exact: |f| <= 1/2 and t, i are multiples of ulp(t)
   const F8 y = horner(p, f);

@@ -5,7 +5,7 @@
 // Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f); degrees (Q, P): fast (2, 3),
 // mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy, 2017),
 // coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
-// Cost: (deg Q + deg P + 2) fma plus ~10 integer/compare lane ops (~2-4 ns per eight lanes).
+// Cost: (deg Q + deg P + 2) fma (Estrin order) plus ~10 integer/compare lane ops (~2-4 ns per eight lanes).
 // Certified bound (every n in [0, 10000]; n-independent): fast 1.015e-3, mid 9.36e-5,
 // precise 5.27e-7 (pow_exp2_log2_bound).  Measured max abs error, n in {0.5 .. 10000}
 // (specula cosn accuracy): fast 3.9e-4 (n = 0.5) .. 9.6e-4 (n = 8) .. 4.1e-4 (n = 1000);
@@ -33,27 +33,22 @@ double pow_exp2_log2_bound(double log_rel, double exp_rel) {
 namespace {
 namespace k = coefficients;
 
-// Horner rounding allowed on top of each polynomial's exact-arithmetic error (the float
-// evaluation is checked exhaustively/densely by tests/test_cosn_polynomials.cpp).
-constexpr double kHornerSlack = 2.0 * detail::kUnitRoundoff;
-
-template <const Method& M, const auto& Q, const auto& P>
-Prepared prepare_tier(double n, double q_err, double p_err) {
-  Prepared p = detail::prepared_for(M, n);
-  p.bound = detail::pow_exp2_log2_bound(q_err + kHornerSlack, p_err + kHornerSlack);
+Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
+  Prepared p = detail::prepared_for(m, n);
+  p.bound = detail::pow_exp2_log2_bound(q_err + detail::kPolySlack, p_err + detail::kPolySlack);
   return p;
 }
 
 Prepared prepare_fast(double n) {
-  return prepare_tier<kExp2PolyFast, k::kLog2Q2, k::kExp2P3>(n, k::kLog2Q2RelError,
+  return prepare_tier(kExp2PolyFast, n, k::kLog2Q2RelError,
                                                              k::kExp2P3RelError);
 }
 Prepared prepare_mid(double n) {
-  return prepare_tier<kExp2PolyMid, k::kLog2Q4, k::kExp2P3>(n, k::kLog2Q4RelError,
+  return prepare_tier(kExp2PolyMid, n, k::kLog2Q4RelError,
                                                             k::kExp2P3RelError);
 }
 Prepared prepare_precise(double n) {
-  return prepare_tier<kExp2PolyPrecise, k::kLog2Q7, k::kExp2P5>(n, k::kLog2Q7RelError,
+  return prepare_tier(kExp2PolyPrecise, n, k::kLog2Q7RelError,
                                                                 k::kExp2P5RelError);
 }
 

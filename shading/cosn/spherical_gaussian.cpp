@@ -39,7 +39,7 @@ Prepared prepare_sg(double n) {
   p.c[0] = static_cast<float>(fitted_a(nc));
   // t = a (x - 1): rounded a, x - 1 and the product: relative 3u, as in pow_exp2_log2_bound
   // with a zero log2 error.
-  const double eval = detail::pow_exp2_log2_bound(0.0, k::kExp2P4RelError + 2 * detail::kUnitRoundoff);
+  const double eval = detail::pow_exp2_log2_bound(0.0, k::kExp2P4RelError + detail::kPolySlack);
   p.bound = detail::sampled_max_error(nc, sg_model, p) * 1.01 + eval;
   return p;
 }

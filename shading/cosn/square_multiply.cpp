@@ -26,8 +26,6 @@ namespace specula::cosn {
 namespace {
 namespace k = coefficients;
 
-constexpr double kHornerSlack = 2.0 * detail::kUnitRoundoff;
-
 Prepared prepare_square_multiply(double n) {
   Prepared p = detail::prepared_for(kSquareMultiply, n);
   const double nc = detail::clamp_exponent(n);
@@ -40,8 +38,8 @@ Prepared prepare_square_multiply(double n) {
   const double u = detail::kUnitRoundoff;
   double bound = (bits ? u * (1 + squarings + 3 * products) + 0x1p-25 : 0.0);
   if (frac > 0.0)
-    bound += detail::pow_exp2_log2_bound(k::kLog2Q7RelError + kHornerSlack,
-                                         k::kExp2P5RelError + kHornerSlack) +
+    bound += detail::pow_exp2_log2_bound(k::kLog2Q7RelError + detail::kPolySlack,
+                                         k::kExp2P5RelError + detail::kPolySlack) +
              0x1p-25;
   p.bound = bound * (1.0 + 1e-3) + detail::kFlushError;
   return p;
