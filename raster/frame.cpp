@@ -236,4 +236,15 @@ void Frame::render_tiles_erased(const ShaderCalls& shader, const Target& target,
   }
 }
 
+void Frame::rasterize_tiles(int first, int last, TileWorker& worker) const {
+  const State& s = *state_;
+  TileWorker::State& w = *worker.state_;
+  first = std::max(first, 0);
+  last = std::min(last, static_cast<int>(s.bins.size()));
+  const ShaderCalls none;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int tile = first; tile < last; ++tile) rasterize_tile(s, tile, none, w);
+  w.stats.raster_seconds += seconds_since(t0);
+}
+
 }  // namespace specula::raster

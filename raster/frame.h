@@ -164,6 +164,10 @@ class Frame {
                     TileWorker& worker) const {
     render_tiles_erased(shader_calls(shader), target, first, last, worker);
   }
+  // Stage 2 only, without a shader (a depth pre-pass; also how bench/ measures raster speed): the
+  // tiles' visibility buffers are filled and thrown away; draws with needs_discard are drawn as
+  // if they discarded nothing.
+  void rasterize_tiles(int first, int last, TileWorker& worker) const;
   // All tiles on the calling thread; worker stats merged into stats().
   template <class Shader>
   void render(const Shader& shader, const Target& target) {

@@ -60,7 +60,16 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   const float ssaa = static_cast<float>(frame.desc.ssaa);
   uint64_t passed = 0;
 
-  for (const uint32_t slot : frame.bins[tile]) {
+  const std::vector<uint32_t>& bin = frame.bins[tile];
+  for (std::size_t i = 0; i < bin.size(); ++i) {
+    // A tile's triangles are scattered through the frame's array: fetch ahead (latency bound).
+    constexpr std::size_t kAhead = 8;
+    if (i + kAhead < bin.size()) {
+      const char* next = reinterpret_cast<const char*>(&frame.triangles[bin[i + kAhead]]);
+      __builtin_prefetch(next);
+      __builtin_prefetch(next + sizeof(RasterTriangle) - 1);
+    }
+    const uint32_t slot = bin[i];
     const RasterTriangle& t = frame.triangles[slot];
     const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
     if (y_first >= y_last) continue;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -38,9 +39,10 @@ inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
   frame.prepare();
   std::vector<std::pair<uint32_t, uint32_t>> hits;
   CoverageRecorder rec{desc.width * desc.ssaa, &hits};
-  std::vector<float> image(static_cast<std::size_t>(desc.width) * desc.height * 4);
-  raster::Target target{raster::Target::Format::rgba32f_linear, image.data(),
-                        static_cast<std::size_t>(desc.width) * 16};
+  // RGBA8, left uninitialised: a 16384^2 frame that renders a few tiles touches only their pages.
+  const std::size_t stride = static_cast<std::size_t>(desc.width) * 4;
+  std::unique_ptr<uint8_t[]> image(new uint8_t[stride * desc.height]);
+  raster::Target target{raster::Target::Format::rgba8_srgb, image.get(), stride};
   raster::TileWorker worker;
   frame.render_tiles(rec, target, first_tile, last_tile < 0 ? frame.num_tiles() : last_tile, worker);
   std::sort(hits.begin(), hits.end());
@@ -53,6 +55,19 @@ inline std::vector<int> hit_counts(const std::vector<std::pair<uint32_t, uint32_
   std::vector<int> count(num_samples, 0);
   for (const auto& h : hits) ++count[h.second];
   return count;
+}
+
+// The largest number of times any one sample was hit (hits sorted by (draw, sample)).
+inline int hits_per_sample_max(std::vector<std::pair<uint32_t, uint32_t>> hits) {
+  std::sort(hits.begin(), hits.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  int best = 0;
+  for (std::size_t i = 0; i < hits.size();) {
+    std::size_t j = i;
+    while (j < hits.size() && hits[j].second == hits[i].second) ++j;
+    best = std::max(best, static_cast<int>(j - i));
+    i = j;
+  }
+  return best;
 }
 
 // Writes (draw_id, varying0, varying1) as linear colour: lets tests read visibility and

@@ -1,0 +1,127 @@
+// Resolve: the sRGB8 table is exact against the double-precision formula; ssaa averages the
+// samples of each pixel; RGBA8 alpha and background.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "raster/frame.h"
+#include "raster/srgb.h"
+#include "tests/support/oracle_rasterizer.h"
+
+namespace specula::test {
+namespace {
+
+using raster::encode_srgb8;
+
+int exact(float x) {  // floor(255 srgb(x) + 1/2) in double, straight from IEC 61966-2-1
+  if (!(x > 0.0f)) return 0;
+  if (x >= 1.0f) return 255;
+  const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(static_cast<double>(x), 1.0 / 2.4) - 0.055;
+  return static_cast<int>(std::floor(255.0 * s + 0.5));
+}
+
+TEST(RasterResolve, SrgbTableIsExactOnEveryCodeBoundaryAndASweep) {
+  // A sweep over every 512th float in [0, 1].
+  for (uint32_t bits = 0; bits <= 0x3f800000u; bits += 512) {
+    const float x = std::bit_cast<float>(bits);
+    ASSERT_EQ(encode_srgb8(x), exact(x)) << x;
+  }
+  // Around every code boundary: find it by bisection, check 64 floats either side.
+  for (int k = 1; k < 256; ++k) {
+    uint32_t lo = 0, hi = 0x3f800000u;
+    while (hi - lo > 1) {
+      const uint32_t mid = lo + (hi - lo) / 2;
+      (exact(std::bit_cast<float>(mid)) >= k ? hi : lo) = mid;
+    }
+    for (uint32_t b = hi - 64; b < hi + 64; ++b) {
+      const float x = std::bit_cast<float>(b);
+      ASSERT_EQ(encode_srgb8(x), exact(x)) << "near code " << k << ": " << x;
+    }
+  }
+  EXPECT_EQ(encode_srgb8(std::numeric_limits<float>::quiet_NaN()), 0);
+  EXPECT_EQ(encode_srgb8(-1.0f), 0);
+  EXPECT_EQ(encode_srgb8(-0.0f), 0);
+  EXPECT_EQ(encode_srgb8(std::numeric_limits<float>::denorm_min()), 0);
+  EXPECT_EQ(encode_srgb8(1.0f), 255);
+  EXPECT_EQ(encode_srgb8(7.0f), 255);
+  EXPECT_EQ(encode_srgb8(std::numeric_limits<float>::infinity()), 255);
+  EXPECT_EQ(encode_srgb8(0.5f), 188);  // 255 * 0.735357 = 187.52: the well-known value
+}
+
+struct ConstantShader {
+  void shade(const raster::PixelBatch&, F8 rgb[3]) const {
+    rgb[0] = F8(1.0f), rgb[1] = F8(0.5f), rgb[2] = F8(0.25f);
+  }
+};
+
+// With a constant colour c and background b, a pixel resolves to f c + (1 - f) b where f is the
+// fraction of its ssaa x ssaa samples the oracle says are covered.
+TEST(RasterResolve, SsaaAveragesCoveredFractionWithBackground) {
+  constexpr int kW = 70, kH = 45;
+  const std::vector<glm::vec4> clip = {{-0.83f, -0.71f, 0, 1}, {0.92f, -0.33f, 0, 1}, {-0.1f, 0.87f, 0, 1}};
+  const std::vector<uint32_t> indices = {0, 1, 2};
+  raster::DrawInput d;
+  d.positions = clip, d.indices = indices, d.cull = raster::CullMode::none;
+  const glm::vec4 bg(0.125f, 0.0f, 0.75f, 0.5f);
+  for (const int s : {1, 2, 4}) {
+    raster::FrameDesc desc;
+    desc.width = kW, desc.height = kH, desc.ssaa = s, desc.background = bg;
+    raster::Frame frame(desc);
+    frame.add_draw(d);
+    frame.prepare();
+    std::vector<float> image(kW * kH * 4);
+    frame.render(ConstantShader{}, {raster::Target::Format::rgba32f_linear, image.data(), kW * 16});
+    const std::vector<int> cov = oracle_coverage_count(d, {kW * s, kH * s, true});
+    int partial = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        int n = 0;
+        for (int j = 0; j < s; ++j)
+          for (int i = 0; i < s; ++i) n += cov[(y * s + j) * kW * s + x * s + i];
+        const double f = static_cast<double>(n) / (s * s);
+        partial += n > 0 && n < s * s;
+        const glm::vec4 c(1.0f, 0.5f, 0.25f, 1.0f);
+        for (int ch = 0; ch < 4; ++ch)
+          ASSERT_NEAR(image[4 * (y * kW + x) + ch], f * c[ch] + (1 - f) * bg[ch], 1e-6)
+              << "ssaa " << s << " pixel " << x << "," << y << " channel " << ch;
+      }
+    if (s > 1) {
+      EXPECT_GT(partial, 50);
+    }
+  }
+}
+
+TEST(RasterResolve, Rgba8WritesSrgbCodesAndCoverageAlphaWithinStride) {
+  constexpr int kW = 33, kH = 21, kStride = kW * 4 + 12;
+  const std::vector<glm::vec4> clip = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}};
+  const std::vector<uint32_t> indices = {0, 1, 2};
+  raster::DrawInput d;
+  d.positions = clip, d.indices = indices, d.cull = raster::CullMode::none;
+  raster::FrameDesc desc;
+  desc.width = kW, desc.height = kH, desc.background = {0.0f, 0.2f, 1.0f, 0.0f};
+  raster::Frame frame(desc);
+  frame.add_draw(d);
+  frame.prepare();
+  std::vector<uint8_t> image(kStride * kH, 0xab);
+  frame.render(ConstantShader{}, {raster::Target::Format::rgba8_srgb, image.data(), kStride});
+  const std::vector<int> cov = oracle_coverage_count(d, {kW, kH, true});
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const uint8_t* p = &image[y * kStride + 4 * x];
+      if (cov[y * kW + x]) {
+        const int want[4] = {255, encode_srgb8(0.5f), encode_srgb8(0.25f), 255};
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(p[c], want[c]) << x << "," << y;
+      } else {
+        const int want[4] = {0, encode_srgb8(0.2f), 255, 0};
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(p[c], want[c]) << x << "," << y;
+      }
+    }
+    for (int b = kW * 4; b < kStride; ++b) ASSERT_EQ(image[y * kStride + b], 0xab) << "padding written";
+  }
+}
+
+}  // namespace
+}  // namespace specula::test
