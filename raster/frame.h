@@ -81,6 +81,9 @@ struct Target {
   Format format = Format::rgba8_srgb;
   void* pixels = nullptr;
   std::size_t row_stride_bytes = 0;
+  // `pixels` points at image row first_row (a band of the image, e.g. for a thread or a test);
+  // only tiles whose pixel rows lie in the band may be rendered into it. 0: the whole image.
+  int first_row = 0;
 };
 
 // Counters and per-stage times. Times are seconds of the thread(s) that ran the stage.

@@ -26,7 +26,7 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
                           static_cast<uint8_t>(std::lround(std::clamp(bg.a, 0.0f, 1.0f) * 255.0f))};
 
   for (int py = py0; py < py1; ++py) {
-    unsigned char* row = base + static_cast<std::size_t>(py) * target.row_stride_bytes;
+    unsigned char* row = base + static_cast<std::size_t>(py - target.first_row) * target.row_stride_bytes;
     for (int px = px0; px < px1; ++px) {
       float sum[3] = {0, 0, 0};
       int covered = 0;

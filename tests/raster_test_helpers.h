@@ -27,10 +27,11 @@ struct CoverageRecorder {
   }
 };
 
-// Renders draws (each must set needs_discard) and returns the sorted (draw, sample) hits.
+// Renders draws (as if each set needs_discard) and returns the (draw, sample) hits, sorted, or
+// in the order produced (tile by tile; per sample in submission order).
 inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
     const raster::FrameDesc& desc, const std::vector<raster::DrawInput>& draws, int first_tile = 0,
-    int last_tile = -1) {
+    int last_tile = -1, bool sorted = true) {
   raster::Frame frame(desc);
   for (raster::DrawInput d : draws) {
     d.needs_discard = true;
@@ -39,13 +40,17 @@ inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
   frame.prepare();
   std::vector<std::pair<uint32_t, uint32_t>> hits;
   CoverageRecorder rec{desc.width * desc.ssaa, &hits};
-  // RGBA8, left uninitialised: a 16384^2 frame that renders a few tiles touches only their pages.
+  // An RGBA8 band holding just the rows of the tiles rendered.
+  if (last_tile < 0) last_tile = frame.num_tiles();
+  const int tile_rows = raster::kTileSize / desc.ssaa;
+  const int row0 = first_tile / frame.tiles_x() * tile_rows;
+  const int row1 = std::min(desc.height, ((last_tile - 1) / frame.tiles_x() + 1) * tile_rows);
   const std::size_t stride = static_cast<std::size_t>(desc.width) * 4;
-  std::unique_ptr<uint8_t[]> image(new uint8_t[stride * desc.height]);
-  raster::Target target{raster::Target::Format::rgba8_srgb, image.get(), stride};
+  std::vector<uint8_t> image(stride * static_cast<std::size_t>(row1 - row0));
+  raster::Target target{raster::Target::Format::rgba8_srgb, image.data(), stride, row0};
   raster::TileWorker worker;
-  frame.render_tiles(rec, target, first_tile, last_tile < 0 ? frame.num_tiles() : last_tile, worker);
-  std::sort(hits.begin(), hits.end());
+  frame.render_tiles(rec, target, first_tile, last_tile, worker);
+  if (sorted) std::sort(hits.begin(), hits.end());
   return hits;
 }
 

@@ -25,12 +25,14 @@ glm::vec4 from_screen(double sx, double sy, double z_ndc, double w) {
                    static_cast<float>(z_ndc * w), static_cast<float>(w));
 }
 
-// Triangle `i` of a mix of hard cases (category i % 8).
+// Triangle `i` of a mix of hard cases (category from i % 16; the two that cover most of the
+// screen, 4 and 5, come half as often to keep the test fast).
 void random_triangle(std::mt19937& rng, int i, glm::vec4 out[3]) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
   const double z = in(-0.95, 0.95);
-  switch (i % 8) {
+  constexpr int kCategory[16] = {0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 1, 2, 6, 7};
+  switch (kCategory[i % 16]) {
     case 0:  // generic, partly off screen, perspective w
       for (int k = 0; k < 3; ++k) out[k] = from_screen(in(-30, kW + 30), in(-30, kH + 30), in(-0.9, 0.9), in(0.5, 4));
       break;
@@ -106,6 +108,23 @@ Batch make_batch(std::mt19937& rng, int first, int count) {
   return b;
 }
 
+// The draws covering each sample, sample by sample (a stable counting sort: within a sample the
+// draws stay in the order produced, which is submission order for both rasterizers).
+struct PerSample {
+  std::vector<uint32_t> start, draws;
+  bool operator==(const PerSample&) const = default;
+};
+PerSample per_sample(const std::vector<std::pair<uint32_t, uint32_t>>& hits) {
+  PerSample p;
+  p.start.assign(kW * kH + 1, 0);
+  for (const auto& h : hits) ++p.start[h.second + 1];
+  for (int i = 0; i < kW * kH; ++i) p.start[i + 1] += p.start[i];
+  p.draws.resize(hits.size());
+  std::vector<uint32_t> fill(p.start.begin(), p.start.end() - 1);
+  for (const auto& h : hits) p.draws[fill[h.second]++] = h.first;
+  return p;
+}
+
 TEST(RasterCoverage, RandomTrianglesMatchOracleSampleForSample) {
   std::mt19937 rng(12345);
   constexpr int kTriangles = 12000, kPerFrame = 1000;
@@ -113,21 +132,30 @@ TEST(RasterCoverage, RandomTrianglesMatchOracleSampleForSample) {
   for (int first = 0; first < kTriangles; first += kPerFrame) {
     const Batch b = make_batch(rng, first, kPerFrame);
     for (const bool far : {true, false}) {
-      if (!far && first >= 2 * kPerFrame) continue;  // infinite far: fewer frames suffice
+      if (!far && first >= kPerFrame) continue;  // infinite far: one frame suffices
       FrameDesc desc;
       desc.width = kW, desc.height = kH, desc.far_plane = far;
-      const auto fast = record_coverage(desc, b.draws);
-      std::vector<std::pair<uint32_t, uint32_t>> oracle;
+      const PerSample fast = per_sample(record_coverage(desc, b.draws, 0, -1, false));
+      std::vector<std::pair<uint32_t, uint32_t>> oracle_hits;
       OracleOptions opt{kW, kH, far};
-      for (const DrawInput& d : b.draws)
-        for (const OracleSample& s : oracle_rasterize(d, opt))
-          oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * kW + s.x)});
-      std::sort(oracle.begin(), oracle.end());
-      ASSERT_EQ(fast.size(), oracle.size()) << "frame of triangles " << first << "+, far " << far;
-      for (std::size_t i = 0; i < fast.size(); ++i)
-        ASSERT_EQ(fast[i], oracle[i]) << "triangle " << first + static_cast<int>(fast[i].first)
-                                      << " sample " << fast[i].second;
-      total_samples += fast.size();
+      std::vector<OracleSample> samples;
+      for (const DrawInput& d : b.draws) {
+        samples.clear();
+        oracle_rasterize_triangle(d, 0, opt, samples);
+        for (const OracleSample& s : samples)
+          oracle_hits.push_back({d.draw_id, static_cast<uint32_t>(s.y * kW + s.x)});
+      }
+      const PerSample oracle = per_sample(oracle_hits);
+      ASSERT_EQ(fast.draws.size(), oracle.draws.size()) << "frame of triangles " << first << "+, far " << far;
+      for (int i = 0; i < kW * kH; ++i) {
+        const auto f0 = fast.draws.begin() + fast.start[i], f1 = fast.draws.begin() + fast.start[i + 1];
+        const auto o0 = oracle.draws.begin() + oracle.start[i], o1 = oracle.draws.begin() + oracle.start[i + 1];
+        ASSERT_TRUE(std::equal(f0, f1, o0, o1))
+            << "sample " << i % kW << "," << i / kW << ": " << (f1 - f0) << " fast vs " << (o1 - o0)
+            << " oracle triangles, first " << (f1 > f0 ? first + static_cast<int>(*f0) : -1) << " / "
+            << (o1 > o0 ? first + static_cast<int>(*o0) : -1);
+      }
+      total_samples += fast.draws.size();
     }
   }
   EXPECT_GT(total_samples, 100000u);  // the cases really draw something
