@@ -83,8 +83,9 @@ void BM_DepthOnly(benchmark::State& state) {
   TileWorker worker;
   ScopedFlushDenormals ftz;
   double setup = 0;
+  Frame frame(desc);
   for (auto _ : state) {
-    Frame frame(desc);
+    frame.reset();
     frame.add_draw(draw_of(s));
     frame.prepare();
     frame.rasterize_tiles(0, frame.num_tiles(), worker);
@@ -102,8 +103,9 @@ void BM_Attributes3(benchmark::State& state) {
   const Target target{Target::Format::rgba8_srgb, image.data(), kWidth * 4};
   TileWorker worker;
   ScopedFlushDenormals ftz;
+  Frame frame(desc);
   for (auto _ : state) {
-    Frame frame(desc);
+    frame.reset();
     frame.add_draw(draw_of(s));
     frame.prepare();
     frame.render_tiles(ColourShader{}, target, 0, frame.num_tiles(), worker);

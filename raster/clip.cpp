@@ -27,15 +27,6 @@ double ClipVolume::distance(const glm::dvec4& v, int plane) const {
   }
 }
 
-unsigned ClipVolume::outcode(const glm::dvec4& v) const {
-  unsigned code = 0;
-  for (int p = 0; p < kNumClipPlanes; ++p) {
-    if (p == 1 && !far_plane) continue;
-    if (!(distance(v, p) >= 0.0)) code |= 1u << p;
-  }
-  return code;
-}
-
 bool is_finite(const glm::dvec4& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }

@@ -40,8 +40,14 @@ struct ClipVolume {
   double kx_lo = 0, kx_hi = 0, ky_lo = 0, ky_hi = 0;  // guard-band plane factors (see above)
   explicit ClipVolume(const Viewport& viewport, bool far);
   double distance(const glm::dvec4& v, int plane) const;
-  // Bit set per plane (ClipPlane) the vertex is outside of; 0: inside all.
-  unsigned outcode(const glm::dvec4& v) const;
+  // Bit set per plane (ClipPlane) the vertex is outside of (distance not >= 0); 0: inside all.
+  unsigned outcode(const glm::dvec4& v) const {
+    auto out = [](double d, unsigned bit) { return d >= 0.0 ? 0u : bit; };
+    return out(v.z + v.w, kClipNear) | (far_plane ? out(v.w - v.z, kClipFar) : 0u) |
+           out(v.w - kMinClipW, kClipW) | out(v.x + kx_lo * v.w, kClipLeft) |
+           out(kx_hi * v.w - v.x, kClipRight) | out(ky_lo * v.w - v.y, kClipTop) |
+           out(v.y + ky_hi * v.w, kClipBottom);
+  }
 };
 
 struct ClipVertex {

@@ -85,6 +85,17 @@ Frame::Frame(Frame&&) noexcept = default;
 Frame& Frame::operator=(Frame&&) noexcept = default;
 
 const FrameDesc& Frame::desc() const { return state_->desc; }
+
+void Frame::reset() {
+  State& s = *state_;
+  s.pending.clear();
+  s.draws.clear();
+  s.triangles.clear();
+  s.slot_draw.clear();
+  s.planes.clear();
+  for (auto& bin : s.bins) bin.clear();
+  s.stats = FrameStats{};
+}
 int Frame::tiles_x() const { return state_->tiles_x; }
 int Frame::tiles_y() const { return state_->tiles_y; }
 const FrameStats& Frame::stats() const { return state_->stats; }

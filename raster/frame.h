@@ -153,6 +153,9 @@ class Frame {
   Frame& operator=(Frame&&) noexcept;
 
   const FrameDesc& desc() const;
+  // Drops every draw, triangle and bin and zeroes stats(), keeping the allocations: one Frame
+  // can serve a render loop without reallocating.
+  void reset();
   void add_draw(const DrawInput& draw);  // keeps the spans until prepare()
   void prepare();                        // stage 1 for every draw added since construction
 

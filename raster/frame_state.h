@@ -38,7 +38,7 @@ struct TileWorker::State {
   // Visibility buffer, row-major 64 x 64 samples, +8 so an 8-wide access at a row end stays inside.
   alignas(64) float depth[kTileSamples + 8];   // reversed-Z; -inf where nothing was drawn
   alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
-  alignas(64) float color[3][kTileSamples];    // linear RGB of covered samples (shading pass)
+  alignas(64) float color[3][kTileSamples + 8];  // linear RGB of covered samples (shading pass)
   std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
   std::vector<uint32_t> group_count;           // counting sort of samples by draw
   PixelBatch batch;

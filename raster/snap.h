@@ -33,6 +33,22 @@ struct SnappedVertex {
 // Screen position of a clip-space vertex with w > 0 inside the guard band (see raster/clip.h):
 // X = round_half_even(256 * (x/w + 1) * width / 2), Y = round_half_even(256 * (1 - y/w) * height / 2),
 // computed in double (exact enough that the rounding is the only error that matters).
-SnappedVertex snap_vertex(const glm::dvec4& clip, const Viewport& viewport);
+inline SnappedVertex snap_vertex(const glm::dvec4& clip, const Viewport& viewport) {
+  // Round half to even for |v| < 2^51 without a libm call: adding 1.5 * 2^52 leaves no fraction
+  // bits, so the FPU's default rounding does the work (exact under -ffp-contract=off).
+  auto round_to_int = [](double v) {
+    constexpr double kMagic = 6755399441055744.0;
+    return static_cast<int32_t>((v + kMagic) - kMagic);
+  };
+  const double inv_w = 1.0 / clip.w;
+  // Sample units times 256: (ndc + 1) * width/2 * 256 = ndc * width*128 + width*128.
+  const double half_x = 128.0 * viewport.width, half_y = 128.0 * viewport.height;
+  SnappedVertex v;
+  v.x = round_to_int(clip.x * inv_w * half_x + half_x);
+  v.y = round_to_int(half_y - clip.y * inv_w * half_y);
+  v.depth = static_cast<float>((clip.w - clip.z) * 0.5 * inv_w);
+  v.inv_w = static_cast<float>(inv_w);
+  return v;
+}
 
 }  // namespace specula::raster

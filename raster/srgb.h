@@ -9,11 +9,16 @@
 
 #include <cstdint>
 
+#include "shading/lanes.h"
+
 namespace specula::raster {
 
 // The double-precision sRGB transfer function (the definition the table reproduces).
 double srgb_from_linear(double x);
 
 uint8_t encode_srgb8(float linear);
+
+// The same for eight lanes (codes 0..255 in int32 lanes), bit-identical to encode_srgb8.
+I8 encode_srgb8(F8 linear);
 
 }  // namespace specula::raster

@@ -1,13 +1,13 @@
 // Stage 4, per tile: average each pixel's ssaa x ssaa samples (a box filter over the ordered grid;
 // samples nothing covers take the background) and write the caller's target: RGBA8 with sRGB
 // encoded through the exact table (raster/srgb.h), or RGBA32F linear. Alpha is the covered
-// fraction over the background alpha.
+// fraction over the background alpha. Eight pixels of a row at a time.
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "raster/frame_state.h"
 #include "raster/srgb.h"
+#include "shading/lanes.h"
 
 namespace specula::raster {
 
@@ -19,39 +19,49 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
   const int px1 = std::min(px0 + tile_pixels, frame.desc.width);
   const int py1 = std::min(py0 + tile_pixels, frame.desc.height);
   const glm::vec4 bg = frame.desc.background;
-  const float inv_count = 1.0f / static_cast<float>(s * s);
+  const F8 inv_count(1.0f / static_cast<float>(s * s));
   auto* base = static_cast<unsigned char*>(target.pixels);
   const bool rgba8 = target.format == Target::Format::rgba8_srgb;
-  const uint8_t bg8[4] = {encode_srgb8(bg.r), encode_srgb8(bg.g), encode_srgb8(bg.b),
-                          static_cast<uint8_t>(std::lround(std::clamp(bg.a, 0.0f, 1.0f) * 255.0f))};
 
   for (int py = py0; py < py1; ++py) {
     unsigned char* row = base + static_cast<std::size_t>(py - target.first_row) * target.row_stride_bytes;
-    for (int px = px0; px < px1; ++px) {
-      float sum[3] = {0, 0, 0};
-      int covered = 0;
-      const int sy0 = (py - py0) * s, sx0 = (px - px0) * s;
-      for (int sy = sy0; sy < sy0 + s; ++sy)
-        for (int sx = sx0; sx < sx0 + s; ++sx) {
-          const int i = sy * kTileSize + sx;
-          if (w.slot[i] == kNoTriangle) continue;
-          ++covered;
-          for (int c = 0; c < 3; ++c) sum[c] += w.color[c][i];
-        }
-      if (rgba8 && covered == 0) {
-        std::memcpy(row + 4 * static_cast<std::size_t>(px), bg8, 4);
-        continue;
-      }
-      const float empty = static_cast<float>(s * s - covered);
-      float rgba[4];
-      for (int c = 0; c < 3; ++c) rgba[c] = (sum[c] + empty * bg[c]) * inv_count;
-      rgba[3] = (static_cast<float>(covered) + empty * bg.a) * inv_count;
-      if (rgba8) {
-        uint8_t* out = row + 4 * static_cast<std::size_t>(px);
-        for (int c = 0; c < 3; ++c) out[c] = encode_srgb8(rgba[c]);
-        out[3] = static_cast<uint8_t>(std::lround(std::clamp(rgba[3], 0.0f, 1.0f) * 255.0f));
+    for (int px = px0; px < px1; px += 8) {
+      const int n = std::min(8, px1 - px);
+      F8 rgba[4];
+      if (s == 1) {
+        const int i = (py - py0) * kTileSize + (px - px0);  // 8 samples past the row: padding
+        const M8 covered = I8::loadu(&w.slot[i]) != I8(kNoTriangle);
+        for (int c = 0; c < 3; ++c) rgba[c] = select(covered, F8::loadu(&w.color[c][i]), F8(bg[c]));
+        rgba[3] = select(covered, F8(1.0f), F8(bg.a));
       } else {
-        std::memcpy(row + 16 * static_cast<std::size_t>(px), rgba, sizeof rgba);
+        // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k.
+        F8 sum[3] = {F8(0.0f), F8(0.0f), F8(0.0f)}, covered(0.0f);
+        const I8 lane_x = (I8::step() + I8(px - px0)) * I8(s);
+        for (int sy = 0; sy < s; ++sy)
+          for (int sx = 0; sx < s; ++sx) {
+            const I8 idx = min(I8((py - py0) * s + sy) * I8(kTileSize) + lane_x + I8(sx),
+                               I8(kTileSamples - 1));
+            const M8 hit = gather(w.slot, idx) != I8(kNoTriangle);
+            covered += mask_to_zero(hit, F8(1.0f));
+            for (int c = 0; c < 3; ++c) sum[c] += mask_to_zero(hit, gather(w.color[c], idx));
+          }
+        const F8 empty = F8(static_cast<float>(s * s)) - covered;
+        for (int c = 0; c < 3; ++c) rgba[c] = fma(empty, F8(bg[c]), sum[c]) * inv_count;
+        rgba[3] = fma(empty, F8(bg.a), covered) * inv_count;
+      }
+      if (rgba8) {
+        const I8 alpha = to_int_nearest(min(max(rgba[3], F8(0.0f)), F8(1.0f)) * F8(255.0f));
+        const I8 packed = encode_srgb8(rgba[0]) | (encode_srgb8(rgba[1]) << 8) |
+                          (encode_srgb8(rgba[2]) << 16) | (alpha << 24);
+        alignas(32) int32_t out[8];
+        packed.store(out);
+        std::memcpy(row + 4 * static_cast<std::size_t>(px), out, 4 * static_cast<std::size_t>(n));
+      } else {
+        alignas(32) float c[4][8];
+        for (int k = 0; k < 4; ++k) rgba[k].store(c[k]);
+        float* out = reinterpret_cast<float*>(row) + 4 * static_cast<std::size_t>(px);
+        for (int k = 0; k < n; ++k)
+          for (int ch = 0; ch < 4; ++ch) out[4 * k + ch] = c[ch][k];
       }
     }
   }
