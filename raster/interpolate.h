@@ -11,20 +11,30 @@
 
 namespace specula::raster {
 
+// Plane values for eight lanes: gathered per lane, or broadcast when every lane has the same
+// triangle (big triangles; same values either way, so the results are identical).
+struct PlaneFetch {
+  const float* planes;
+  I8 base;              // slot * stride per lane
+  const float* shared;  // non-null: all lanes read this triangle's planes
+  F8 operator()(int at) const {
+    return shared != nullptr ? F8(shared[at]) : gather(planes, base + I8(at));
+  }
+};
+
 // planes: the frame's plane array; slot: triangle per lane (valid in every lane); x, y: samples.
 inline void interpolate(const float* planes, int num_varyings, bool derivatives, float ssaa,
                         I8 slot, I8 x, I8 y, PixelBatch& batch) {
-  const I8 base = slot * I8(plane_stride(num_varyings));
-  const F8 dx = (to_float(x) + F8(0.5f)) - gather(planes, base + I8(kPlaneX0));
-  const F8 dy = (to_float(y) + F8(0.5f)) - gather(planes, base + I8(kPlaneY0));
-  auto eval = [&](int at) {
-    const F8 f0 = gather(planes, base + I8(at)), fx = gather(planes, base + I8(at + 1)),
-             fy = gather(planes, base + I8(at + 2));
-    return fma(fx, dx, fma(fy, dy, f0));
-  };
+  const int stride = plane_stride(num_varyings);
+  const int32_t slot0 = slot[0];
+  const PlaneFetch fetch{planes, slot * I8(stride),
+                         all(slot == I8(slot0)) ? planes + static_cast<std::size_t>(slot0) * stride : nullptr};
+  const F8 dx = (to_float(x) + F8(0.5f)) - fetch(kPlaneX0);
+  const F8 dy = (to_float(y) + F8(0.5f)) - fetch(kPlaneY0);
+  auto eval = [&](int at) { return fma(fetch(at + 1), dx, fma(fetch(at + 2), dy, fetch(at))); };
   batch.x = x;
   batch.y = y;
-  batch.front_facing = gather(planes, base + I8(kPlaneFront)) > F8(0.5f);
+  batch.front_facing = fetch(kPlaneFront) > F8(0.5f);
   batch.depth = eval(kPlaneDepth);
   batch.num_varyings = num_varyings;
   if (num_varyings == 0) return;
@@ -32,15 +42,14 @@ inline void interpolate(const float* planes, int num_varyings, bool derivatives,
   const F8 w = F8(1.0f) / inv_w;  // exact division: no rcp estimate on a pixel path
   F8 qx(0.0f), qy(0.0f);
   if (derivatives) {
-    qx = gather(planes, base + I8(kPlaneInvW + 1));
-    qy = gather(planes, base + I8(kPlaneInvW + 2));
+    qx = fetch(kPlaneInvW + 1);
+    qy = fetch(kPlaneInvW + 2);
   }
   const F8 per_pixel = w * F8(ssaa);
   for (int j = 0; j < num_varyings; ++j) {
     const int at = kPlaneVaryings + 3 * j;
-    const F8 f0 = gather(planes, base + I8(at)), fx = gather(planes, base + I8(at + 1)),
-             fy = gather(planes, base + I8(at + 2));
-    const F8 a = fma(fx, dx, fma(fy, dy, f0)) * w;
+    const F8 fx = fetch(at + 1), fy = fetch(at + 2);
+    const F8 a = fma(fx, dx, fma(fy, dy, fetch(at))) * w;
     batch.varying[j] = a;
     if (derivatives) {
       batch.ddx[j] = fnma(a, qx, fx) * per_pixel;

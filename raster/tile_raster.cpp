@@ -24,7 +24,8 @@ namespace specula::raster {
 
 namespace {
 
-// floor(N(y) / D) for one edge, stepped one row at a time.
+// floor(N(y) / D) for one edge, stepped one row at a time; branch-free (the carry is data
+// dependent and would mispredict).
 struct EdgeWalk {
   int64_t q, r, dq, dr, d;
   void start(int64_t n, int64_t step, int64_t den) {
@@ -37,10 +38,9 @@ struct EdgeWalk {
   void next_row() {
     q += dq;
     r += dr;
-    if (r >= d) {
-      r -= d;
-      ++q;
-    }
+    const int64_t carry = -static_cast<int64_t>(r >= d);  // all ones when r >= d
+    r -= carry & d;
+    q -= carry;
   }
 };
 
@@ -74,17 +74,22 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
     if (y_first >= y_last) continue;
     const int x_min = std::max(t.x_begin, tx0), x_max = std::min(t.x_end, tx1);
-    EdgeWalk left[3], right[3];
-    int num_left = 0, num_right = 0;
+    // Each edge bounds the row from the left (a > 0: x >= -q), from the right (a < 0: x < q + 1)
+    // or not at all (a == 0, its rows were decided in setup); masks select without branches.
+    EdgeWalk edge[3];
+    int64_t is_left[3], is_right[3];
     for (int k = 0; k < 3; ++k) {
       const int64_t a = t.a[k], b = t.b[k];
-      if (a == 0) continue;  // horizontal: its rows were decided in setup
+      is_left[k] = -static_cast<int64_t>(a > 0);
+      is_right[k] = -static_cast<int64_t>(a < 0);
+      if (a == 0) {
+        edge[k].start(0, 0, 1);
+        continue;
+      }
       const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + t.c[k] + 128 * a;
-      if (a > 0)
-        left[num_left++].start(n, 256 * b, 256 * a);
-      else
-        right[num_right++].start(n, 256 * b, -256 * a);
+      edge[k].start(n, 256 * b, 256 * (a > 0 ? a : -a));
     }
+    constexpr int64_t kFar = int64_t{1} << 40;  // beyond any sample coordinate
     const bool discard = t.discard && shader.discard != nullptr;
     const I8 slot8(static_cast<int32_t>(slot));
     const F8 zx(t.zx), x0(t.x0);
@@ -92,13 +97,11 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
 
     for (int y = y_first; y < y_last; ++y) {
       int64_t xl = x_min, xr = x_max;
-      for (int k = 0; k < num_left; ++k) {
-        xl = std::max(xl, -left[k].q);
-        left[k].next_row();
-      }
-      for (int k = 0; k < num_right; ++k) {
-        xr = std::min(xr, right[k].q + 1);
-        right[k].next_row();
+      for (int k = 0; k < 3; ++k) {
+        const int64_t q = edge[k].q;
+        xl = std::max(xl, (-q & is_left[k]) | (-kFar & ~is_left[k]));
+        xr = std::min(xr, ((q + 1) & is_right[k]) | (kFar & ~is_right[k]));
+        edge[k].next_row();
       }
       if (xl >= xr) continue;
       const float dy = (static_cast<float>(y) + 0.5f) - t.y0;

@@ -22,6 +22,12 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
   const F8 inv_count(1.0f / static_cast<float>(s * s));
   auto* base = static_cast<unsigned char*>(target.pixels);
   const bool rgba8 = target.format == Target::Format::rgba8_srgb;
+  alignas(32) int32_t background8[8];
+  {
+    const I8 a = to_int_nearest(F8(std::clamp(bg.a, 0.0f, 1.0f)) * F8(255.0f));
+    (encode_srgb8(F8(bg.r)) | (encode_srgb8(F8(bg.g)) << 8) | (encode_srgb8(F8(bg.b)) << 16) | (a << 24))
+        .store(background8);
+  }
 
   for (int py = py0; py < py1; ++py) {
     unsigned char* row = base + static_cast<std::size_t>(py - target.first_row) * target.row_stride_bytes;
@@ -31,6 +37,10 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       if (s == 1) {
         const int i = (py - py0) * kTileSize + (px - px0);  // 8 samples past the row: padding
         const M8 covered = I8::loadu(&w.slot[i]) != I8(kNoTriangle);
+        if (rgba8 && none(covered)) {  // all background: no encoding
+          std::memcpy(row + 4 * static_cast<std::size_t>(px), background8, 4 * static_cast<std::size_t>(n));
+          continue;
+        }
         for (int c = 0; c < 3; ++c) rgba[c] = select(covered, F8::loadu(&w.color[c][i]), F8(bg[c]));
         rgba[3] = select(covered, F8(1.0f), F8(bg.a));
       } else {

@@ -67,9 +67,13 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
       batch.mask = M8::first(n);
       F8 rgb[3];
       shader.shade(shader.shader, batch, rgb);
-      for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
-      for (int k = 0; k < n; ++k)
-        for (int c = 0; c < 3; ++c) w.color[c][index_lanes[k]] = rgb_lanes[c][k];
+      if (n == 8 && index_lanes[7] - index_lanes[0] == 7) {  // eight neighbours in a row
+        for (int c = 0; c < 3; ++c) rgb[c].storeu(&w.color[c][index_lanes[0]]);
+      } else {
+        for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
+        for (int k = 0; k < n; ++k)
+          for (int c = 0; c < 3; ++c) w.color[c][index_lanes[k]] = rgb_lanes[c][k];
+      }
     }
   }
   w.stats.samples_shaded += static_cast<uint64_t>(num_visible);
