@@ -1,0 +1,141 @@
+// `specula render` from the outside: bad input exits 2 with a message naming the problem and
+// leaves no output file (and an existing file untouched); a good command writes the file. Also
+// the library's promise that the bytes do not depend on the thread count.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "raster/pipeline.h"
+#include "scene/builtin_scenes.h"
+#include "tests/support/paths.h"
+#include "tests/support/run_command.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (test::cli_path().empty()) GTEST_SKIP() << "the specula CLI is not built";
+    dir_ = fs::temp_directory_path() /
+           ("specula-render-cli-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  test::CommandResult render(const std::string& args) {
+    return test::run_command(test::shell_quote(test::cli_path()) + " render " + args);
+  }
+  std::string out(const std::string& name) const { return test::shell_quote((dir_ / name).string()); }
+  fs::path dir_;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST_F(RenderCli, SmallRenderWritesThePngAndReportsTheTimeSplit) {
+  const auto r = render("sphere:1000:2 --width 64 --height 36 -o " + out("a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "a.png"));
+  EXPECT_NE(r.output.find("wrote"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("shading"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("raster"), std::string::npos) << r.output;
+  // PNG signature.
+  EXPECT_EQ(read_file(dir_ / "a.png").substr(1, 3), "PNG");
+}
+
+TEST_F(RenderCli, BadSizesExitTwoAndWriteNothing) {
+  // {arguments, a word the message must contain}
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--width 0", "width 0"},        {"--width -5", "width -5"},
+      {"--height 16385", "height 16385"}, {"--width abc", "abc"},
+      {"--ssaa 3", "ssaa 3"},          {"--threads 0", "threads 0"},
+      {"--ssaa 4 --width 8192", "ssaa 4"}};
+  for (const auto& [args, word] : cases) {
+    const auto r = render("sphere:100 " + args + " -o " + out("b.png"));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "b.png")) << args;
+    EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+TEST_F(RenderCli, UnknownOptionsAndValuesExitTwo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sphere:100 --no-such-option", "no-such-option"},
+      {"sphere:100 --model lambert", "lambert"},
+      {"sphere:100 --cosn no-such-method", "no-such-method"},
+      {"sphere:100 --shininess -1", "shininess"},
+      {"sphere:100 --shininess 20000", "shininess"},
+      {"sphere:100 --camera 3", "camera 3"},
+      {"sphere:100 --tolerance 0", "tolerance"},
+      {"sphere:100 --exposure -1", "exposure"},
+      {"sphere:0", "sphere:0"},
+      {"sphere:100:9", "light count"},
+      {"no-such-scene.gltf", "no-such-scene.gltf"},
+      {"sphere:100 --scene 1", "--scene"}};
+  for (const auto& [args, word] : cases) {
+    const auto r = render(args + " --width 32 --height 18 -o " + out("c.png"));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "c.png")) << args;
+    EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+TEST_F(RenderCli, UnwritableOutputExitsTwoNamingTheFile) {
+  for (const std::string& target : {(dir_ / "missing-folder" / "x.png").string(), dir_.string(),
+                                   (dir_ / "x.jpg").string()}) {
+    const auto r = render("sphere:100 --width 32 --height 18 -o " + test::shell_quote(target));
+    EXPECT_EQ(r.exit_code, 2) << target << ": " << r.output;
+    EXPECT_NE(r.output.find(target), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "x.jpg"));
+  EXPECT_FALSE(fs::exists(dir_ / "missing-folder"));
+}
+
+TEST_F(RenderCli, ExistingFileIsUntouchedOnError) {
+  const fs::path existing = dir_ / "keep.png";
+  { std::ofstream(existing) << "precious"; }
+  const auto r = render("sphere:100 --width 0 -o " + out("keep.png"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(read_file(existing), "precious");
+  const auto r2 = render("sphere:0 -o " + out("keep.png"));
+  EXPECT_EQ(r2.exit_code, 2);
+  EXPECT_EQ(read_file(existing), "precious");
+  // No temporary files left behind.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+TEST(RenderThreads, BytesDoNotDependOnTheThreadCount) {
+  const Scene scene = builtin_scene("default");
+  RenderOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.ssaa = 2;
+  const Rgba8Image one = render_rgba8(scene, o);
+  for (int threads : {2, 3}) {
+    o.threads = threads;
+    const Rgba8Image many = render_rgba8(scene, o);
+    EXPECT_TRUE(one.pixels == many.pixels) << threads << " threads";
+    EXPECT_EQ(one.result.stats.samples_shaded, many.result.stats.samples_shaded);
+  }
+}
+
+}  // namespace
+}  // namespace specula
