@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -26,10 +27,11 @@ struct CoverageRecorder {
   }
 };
 
-// Renders draws (each must set needs_discard) and returns the sorted (draw, sample) hits.
+// Renders draws (as if each set needs_discard) and returns the (draw, sample) hits, sorted, or
+// in the order produced (tile by tile; per sample in submission order).
 inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
     const raster::FrameDesc& desc, const std::vector<raster::DrawInput>& draws, int first_tile = 0,
-    int last_tile = -1) {
+    int last_tile = -1, bool sorted = true) {
   raster::Frame frame(desc);
   for (raster::DrawInput d : draws) {
     d.needs_discard = true;
@@ -38,12 +40,17 @@ inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
   frame.prepare();
   std::vector<std::pair<uint32_t, uint32_t>> hits;
   CoverageRecorder rec{desc.width * desc.ssaa, &hits};
-  std::vector<float> image(static_cast<std::size_t>(desc.width) * desc.height * 4);
-  raster::Target target{raster::Target::Format::rgba32f_linear, image.data(),
-                        static_cast<std::size_t>(desc.width) * 16};
+  // An RGBA8 band holding just the rows of the tiles rendered.
+  if (last_tile < 0) last_tile = frame.num_tiles();
+  const int tile_rows = raster::kTileSize / desc.ssaa;
+  const int row0 = first_tile / frame.tiles_x() * tile_rows;
+  const int row1 = std::min(desc.height, ((last_tile - 1) / frame.tiles_x() + 1) * tile_rows);
+  const std::size_t stride = static_cast<std::size_t>(desc.width) * 4;
+  std::vector<uint8_t> image(stride * static_cast<std::size_t>(row1 - row0));
+  raster::Target target{raster::Target::Format::rgba8_srgb, image.data(), stride, row0};
   raster::TileWorker worker;
-  frame.render_tiles(rec, target, first_tile, last_tile < 0 ? frame.num_tiles() : last_tile, worker);
-  std::sort(hits.begin(), hits.end());
+  frame.render_tiles(rec, target, first_tile, last_tile, worker);
+  if (sorted) std::sort(hits.begin(), hits.end());
   return hits;
 }
 
@@ -53,6 +60,19 @@ inline std::vector<int> hit_counts(const std::vector<std::pair<uint32_t, uint32_
   std::vector<int> count(num_samples, 0);
   for (const auto& h : hits) ++count[h.second];
   return count;
+}
+
+// The largest number of times any one sample was hit (hits sorted by (draw, sample)).
+inline int hits_per_sample_max(std::vector<std::pair<uint32_t, uint32_t>> hits) {
+  std::sort(hits.begin(), hits.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  int best = 0;
+  for (std::size_t i = 0; i < hits.size();) {
+    std::size_t j = i;
+    while (j < hits.size() && hits[j].second == hits[i].second) ++j;
+    best = std::max(best, static_cast<int>(j - i));
+    i = j;
+  }
+  return best;
 }
 
 // Writes (draw_id, varying0, varying1) as linear colour: lets tests read visibility and
