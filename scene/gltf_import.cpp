@@ -773,6 +773,7 @@ Material Importer::convert_material(const tinygltf::Material& g) {
   m.model = ShadingModel::blinn;
   m.kd = glm::vec3(base * (1.0 - metallic));
   m.ks = glm::vec3(glm::mix(glm::dvec3(0.04), base, metallic));
+  m.ks_tinted = glm::vec3(base * metallic);  // COLOR_0 tints the base colour, metals' ks too
   m.ka = glm::min(m.kd + m.ks, glm::vec3(1.0f));
   // n_blinn = 2 / alpha^2 - 2 with alpha = roughness^2 (Walter et al. 2007, the Blinn-Phong
   // equivalent of a microfacet lobe); alpha^2 = roughness^4, clamped so roughness 0 gives 10000.

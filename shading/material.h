@@ -19,6 +19,10 @@ struct Material {
   glm::vec3 ka{0.2f};       // ambient reflectance, multiplies Scene::ambient
   glm::vec3 kd{0.8f};       // diffuse reflectance
   glm::vec3 ks{0.04f};      // specular reflectance
+  // The part of ks that the vertex colour multiplies, like kd and ka: the shaded ks is
+  // ks + ks_tinted * (colour - 1). glTF: metallic * base (COLOR_0 multiplies the base colour,
+  // which a metal reflects specularly), so vertex colours show on metals too.
+  glm::vec3 ks_tinted{0.0f};
   float shininess = 32.0f;  // n in [0, 10000]
   ShadingModel model = ShadingModel::blinn;
   glm::vec3 emissive{0.0f};  // linear radiance added to the result

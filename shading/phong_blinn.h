@@ -7,7 +7,7 @@
 //     I = Ia·ka + Σi IPi·( kd·max(N·Li, 0) + ks·S_i ) + emissive
 //     Phong: S_i = cosn(Ri·V, n) with Ri·V = 2(N·Li)(N·V) − Li·V     (no R vector needed)
 //     Blinn: S_i = cosn(N·Hi, n) with N·Hi = (N·Li + N·V) / |Li + V|
-//     S_i = 0 where N·Li <= 0; ka and kd are multiplied by the vertex colour.
+//     S_i = 0 where N·Li <= 0; ka, kd and ks_tinted are multiplied by the vertex colour.
 //
 // Guards (all lanes get a defined, finite colour; tests/test_shading_guards.cpp):
 //  - a normal of squared length <= kGuardLength2 (or NaN) is replaced by V (the surface faces
@@ -128,7 +128,8 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
   }
   for (int c = 0; c < 3; ++c) {
     const F8 body = fma(F8(m.kd[c]), diffuse[c], F8(m.ambient[c]));
-    const F8 value = fma(s.color[c], body, fma(F8(m.ks[c]), specular[c], F8(m.emissive[c])));
+    const F8 ks = fma(F8(m.ks_tinted[c]), s.color[c] - F8(1.0f), F8(m.ks[c]));
+    const F8 value = fma(s.color[c], body, fma(ks, specular[c], F8(m.emissive[c])));
     rgb[c] = mask_to_zero(is_finite(value), value);
   }
 }

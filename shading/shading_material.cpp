@@ -22,6 +22,7 @@ ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
   s.ambient = ambient_light * m.ka;
   s.kd = m.kd;
   s.ks = m.ks;
+  s.ks_tinted = m.ks_tinted;
   s.emissive = m.emissive;
   s.double_sided = m.double_sided;
   s.cosn = cosn::prepare(method, effective_shininess(m, o));

@@ -14,6 +14,7 @@ struct ShadingMaterial {
   glm::vec3 ambient{0.0f};   // Ia * ka, linear RGB (multiplied by the vertex colour per pixel)
   glm::vec3 kd{0.8f};        // diffuse reflectance (multiplied by the vertex colour per pixel)
   glm::vec3 ks{0.04f};       // specular reflectance
+  glm::vec3 ks_tinted{0.0f};  // part of ks multiplied by the vertex colour (Material::ks_tinted)
   glm::vec3 emissive{0.0f};  // added as is
   bool double_sided = false;
   cosn::Prepared cosn;       // cos^n method prepared for this material's exponent

@@ -277,3 +277,28 @@ TEST(GltfRender, NegativeScaleTestMirroredIsTheMirrorImage) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// BoxVertexColors has COLOR_0 and no material, so it gets glTF's default material (metallic 1):
+// kd = 0 and the colour must reach the image through the metal's specular colour. Regression:
+// vertex colours used to multiply only kd and ka, and the box rendered plain white.
+TEST(GltfRender, VertexColoursShowOnTheDefaultMetallicMaterial) {
+  SPECULA_REQUIRE_MODELS();
+  const FloatImage img = render_float(load("BoxVertexColors/glTF/BoxVertexColors.gltf"), small());
+  int covered = 0, coloured = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      if (!img.covered(x, y)) continue;
+      const float* p = &img.rgba[(size_t(y) * kWidth + size_t(x)) * 4];
+      const float hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+      ++covered;
+      coloured += hi > 0.02f && hi - lo > 0.25f * hi;  // clearly not grey
+    }
+  ASSERT_GT(covered, 1000);
+  EXPECT_GT(coloured, covered / 4) << "vertex colours do not show";
+}
+
+}  // namespace
+}  // namespace specula

@@ -70,7 +70,8 @@ glm::dvec3 reference_shade(const Material& material, ShadingModel model, double 
     specular += ip * (attenuation * cosn::reference(x, n));
   }
   return surface.color * (lighting.ambient * glm::dvec3(material.ka) + glm::dvec3(material.kd) * diffuse) +
-         glm::dvec3(material.ks) * specular + glm::dvec3(material.emissive);
+         (glm::dvec3(material.ks) + glm::dvec3(material.ks_tinted) * (surface.color - 1.0)) * specular +
+         glm::dvec3(material.emissive);
 }
 
 double srgb_encode_255(double linear) {
