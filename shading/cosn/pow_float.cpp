@@ -6,7 +6,7 @@
 // degree 12 (< 1e-14 relative); rounded to float once, then scaled by 2^i exactly.
 // Source: the classic atanh series for log (e.g. Abramowitz & Stegun 4.1.28, 1964) and the
 // reduction of glibc powf (Szabolcs Nagy, 2017: evaluate in double, round once).
-// Cost: ~40 double-lane ops incl. one division (~10 ns per eight lanes).
+// Cost: ~40 double-lane ops incl. one division (~26 ns per eight lanes, README).
 // Error: one float rounding of a value in [0.7, 1.42] (<= 2^-24 relative) plus < 1e-11 from the
 // double evaluation, or the flush below 2^-24. Certified bound 2^-24 + 1e-11; measured max abs
 // error 6.0e-8 for every n (specula cosn accuracy). Valid for every x and n in [0, 10000].
@@ -57,7 +57,7 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kPowFloat{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
-                       "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 10.0,
+                       "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 26.0,
                        prepare_pow_float, eval_pow_float};
 
 }  // namespace specula::cosn

@@ -6,9 +6,9 @@
 // Source: Wang et al., "All-Frequency Rendering of Dynamic, Spatially-Varying Reflectance",
 // SIGGRAPH Asia 2009 (SG fit of the Phong lobe); Lagarde, "Spherical Gaussian approximation for
 // Blinn-Phong, Phong and Fresnel", 2012.
-// Cost: one fma-free sub and mul, clamp, round, 4 fma, exponent add (~2 ns per eight lanes).
-// Measured max abs error (specula cosn accuracy): 0.29 (n = 0.5), 0.31 (n = 1), 0.10 (n = 8),
-// 1.6e-2 (n = 64), 2.3e-3 (n = 512), 1.5e-3 (n = 1000)... decreasing ~1/n.
+// Cost: a sub and a mul, clamp, round, 4 fma, exponent add (~3 ns per eight lanes, README).
+// Measured max abs error (specula cosn accuracy): 0.23 (n = 0.5), 0.14 (n = 1), 1.6e-2 (n = 8),
+// 4.0e-3 (n = 32), 9.8e-4 (n = 128), 2.5e-4 (n = 512), 1.3e-4 (n = 1000): about 0.13/n.
 // Bound: the model error is ESTIMATED (dense sampling + refinement, sampled_max_error) plus
 // the certified evaluation error of the exp2 kernel: an estimate, not a proof.
 // Valid for every x and n in [0, 10000].
@@ -52,6 +52,6 @@ F8 eval_sg(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kSg{"sg", "exp2(a(n) (x - 1)), a(n) minimax-fitted", "Wang et al. 2009 (SG lobes)",
-                 2.0, prepare_sg, eval_sg};
+                 2.9, prepare_sg, eval_sg};
 
 }  // namespace specula::cosn

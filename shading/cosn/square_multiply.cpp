@@ -7,8 +7,8 @@
 // keeps every rounding small (first-order argument below). frac(n) > 0: times
 // exp2(frac * log2 x) with the exp2-poly-precise kernel (exp2_log2.h).
 // Source: Knuth 1969 (binary powering); complement form: this project.
-// Cost: floor(log2 n) squarings + popcount(floor n) - 1 products (1 and 2 fma each): ~8 ns
-// per eight lanes at n = 1000, plus ~3 ns for a fractional part.
+// Cost: floor(log2 n) squarings + popcount(floor n) - 1 products (1 and 2 fma each): ~6 ns
+// per eight lanes at n = 8, ~10 ns at n = 1000 (README), plus ~4 ns for a fractional part.
 // Certified bound: a rounding of relative size u in an intermediate complement d_z of
 // z = x^m perturbs the result by at most u * max_z p (1 - z) z^(p-1) <= u (p = n/m >= 1), so
 // bound = u (1 + S + 3 P) (S squarings, P products; the first u is d = 1 - x) + 2^-25 (1 - d)

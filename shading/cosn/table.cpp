@@ -5,9 +5,9 @@
 // float; y = v_j + s_j * frac, one gather each.
 // Source: the classic lookup table with linear interpolation (e.g. Bishop & Weimer, "Fast
 // Phong Shading", SIGGRAPH 1986, tabulate the power; here per material).
-// Cost: ~2 gathers + 6 ops (~3 ns per eight lanes), 2 KiB per prepared exponent.
-// Measured max abs error (specula cosn accuracy): 1.7e-2 (n = 0.5, the sqrt-like start),
-// 1e-5..5e-4 for n in [2, 1000] (grows with n: the interval is 1.7% of [0,1] at n = 1000).
+// Cost: 2 gathers + 6 ops (~10 ns per eight lanes, README), 2 KiB per prepared exponent.
+// Measured max abs error (specula cosn accuracy): 1.6e-2 (n = 0.5, the sqrt-like start), 0
+// (n = 1), 8.3e-5 (n = 8), 4.8e-4 (n = 128), 5.4e-4 (n = 1000); the bound is 5.6e-4 up to n = 10000.
 // Certified bound: on each interval the chord error of the convex/concave x^n is maximal where
 // f'(x) = chord slope (computed exactly in prepare), plus float rounding of the entries (2^-25),
 // of the index arithmetic (3u relative of t, times the slope: 3u n (1 - x0)), of the fma
@@ -73,7 +73,7 @@ F8 eval_table(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kTable{"table", "lerp in a 256-interval table of x^n on [2^(-25/n), 1]",
-                    "lookup table with lerp (Bishop & Weimer 1986)", 3.0, prepare_table,
+                    "lookup table with lerp (Bishop & Weimer 1986)", 9.6, prepare_table,
                     eval_table};
 
 }  // namespace specula::cosn
