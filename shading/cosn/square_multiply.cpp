@@ -13,7 +13,7 @@
 // z = x^m perturbs the result by at most u * max_z p (1 - z) z^(p-1) <= u (p = n/m >= 1), so
 // bound = u (1 + S + 3 P) (S squarings, P products; the first u is d = 1 - x) + 2^-25 (1 - d)
 // + the precise kernel's bound when frac(n) > 0 + 2^-25 (that product) + the flush, all times
-// (1 + 1e-3) for second-order terms. n = 1000: 1.6e-6. Measured max abs error 2.4e-7
+// (1 + 1e-3) for second-order terms. n = 1000: 1.6e-6. Measured max abs error 1.7e-7
 // (n = 1000) (specula cosn accuracy). Valid for every x and n in [0, 10000]; no subnormal
 // intermediates (complements are in [2^-48, 1]).
 #include <bit>
@@ -67,7 +67,7 @@ F8 eval_square_multiply(const Prepared& p, F8 x) {
 
 const Method kSquareMultiply{"square-multiply",
                              "x^floor(n) by squaring (complement form) * x^frac(n)",
-                             "Knuth 1969 (binary powering)", 6.0, prepare_square_multiply,
+                             "Knuth 1969 (binary powering)", 10.5, prepare_square_multiply,
                              eval_square_multiply};
 
 }  // namespace specula::cosn
