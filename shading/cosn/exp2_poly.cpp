@@ -5,7 +5,8 @@
 // Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f); degrees (Q, P): fast (2, 3),
 // mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy, 2017),
 // coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
-// Cost: (deg Q + deg P + 2) fma (Estrin order) plus ~10 integer/compare lane ops (~2-4 ns per eight lanes).
+// Cost: (deg Q + deg P + 2) fma plus ~15 integer/compare lane ops: ~5-7 ns per eight lanes on
+// the reference machine, 6.4x faster than SLEEF powf8_u10 for mid (README "cos^n methods").
 // Certified bound (every n in [0, 10000]; n-independent): fast 1.015e-3, mid 9.36e-5,
 // precise 5.27e-7 (pow_exp2_log2_bound).  Measured max abs error, n in {0.5 .. 10000}
 // (specula cosn accuracy): fast 3.9e-4 (n = 0.5) .. 9.6e-4 (n = 8) .. 4.1e-4 (n = 1000);
@@ -65,14 +66,14 @@ F8 eval_precise(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kExp2PolyFast{"exp2-poly-fast", "exp2(n log2 x), log2 deg 3, exp2 deg 3 (minimax)",
-                           "minimax fit (this project), musl reduction (Nagy 2017)", 2.5,
+                           "minimax fit (this project), musl reduction (Nagy 2017)", 4.6,
                            prepare_fast, eval_fast};
 const Method kExp2PolyMid{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
-                          "minimax fit (this project), musl reduction (Nagy 2017)", 3.0,
+                          "minimax fit (this project), musl reduction (Nagy 2017)", 5.2,
                           prepare_mid, eval_mid};
 const Method kExp2PolyPrecise{"exp2-poly-precise",
                               "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
-                              "minimax fit (this project), musl reduction (Nagy 2017)", 4.0,
+                              "minimax fit (this project), musl reduction (Nagy 2017)", 6.8,
                               prepare_precise, eval_precise};
 
 }  // namespace specula::cosn

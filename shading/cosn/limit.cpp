@@ -9,10 +9,11 @@
 // N = 2^ceil(log2 n), which cancels the d^2 error: the model error is then ~0.17/n^2.
 // All four square in COMPLEMENT form (d' = fma(-d, d, 2d), see square_multiply.cpp), so the
 // rounding error stays ~ (k + 2) u instead of N u near x = 1.
-// Cost: k + 2 fma (k = 10 at n = 1000): ~2-3 ns per eight lanes.
-// Measured max abs error (specula cosn accuracy): see the table in README "cos^n methods";
-// limit is exact at n = 2^k and worst just above 2^k*4/3; limit-corrected <= 1e-4 from
-// n ~ 40 up.  Bound: the model error is ESTIMATED (dense sampling + golden-section refinement
+// Cost: k + 2 fma (k = 10 at n = 1000): ~4-5 ns per eight lanes at n = 8, ~9 ns at n = 1000.
+// Measured max abs error (specula cosn accuracy): limit 0.50 (n = 0.5), 1.6e-2 (n = 5), ~1e-7
+// at n = 2^k, 1.3e-4 (n = 683), 6.4e-6 (n = 1000); limit-corrected 0.37 (n = 0.5), 4.2e-3
+// (n = 5), <= 3e-7 for n >= 8 tested; limit-k8 0.37 (n = 1) .. 7.9e-4 (n = 1000); limit-k4
+// 0.36 (n = 1) .. 1.7e-2 (n = 1000). Full table: README "cos^n methods".  Bound: the model error is ESTIMATED (dense sampling + golden-section refinement
 // of the exact model, detail::sampled_max_error) plus a rounding term u (k + 3) + 2^-25 and
 // the flush: an estimate, not a proof.  Valid for every x and n in [0, 10000].
 #include <algorithm>
@@ -72,14 +73,14 @@ F8 eval_limit(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kLimit{"limit", "max(0, 1 - n(1-x)/2^k)^(2^k), 2^k nearest n",
-                    "Lyon 1993", 2.5, prepare_limit, eval_limit};
-const Method kLimitK4{"limit-k4", "max(0, 1 - n(1-x)/16)^16", "Lyon 1993", 1.5,
+                    "Lyon 1993", 9.0, prepare_limit, eval_limit};
+const Method kLimitK4{"limit-k4", "max(0, 1 - n(1-x)/16)^16", "Lyon 1993", 3.7,
                       prepare_limit_k4, eval_limit};
-const Method kLimitK8{"limit-k8", "max(0, 1 - n(1-x)/256)^256", "Lyon 1993", 2.0,
+const Method kLimitK8{"limit-k8", "max(0, 1 - n(1-x)/256)^256", "Lyon 1993", 7.0,
                       prepare_limit_k8, eval_limit};
 const Method kLimitCorrected{"limit-corrected",
                              "max(0, 1 - r d - r(1-r)/2 d^2)^(2^k), d = 1-x, r = n/2^k",
-                             "Lyon 1993 + second-order base (this project)", 2.6,
+                             "Lyon 1993 + second-order base (this project)", 8.8,
                              prepare_limit_corrected, eval_limit};
 
 }  // namespace specula::cosn

@@ -33,7 +33,7 @@ F8 eval_schlick(const Prepared& p, F8 x) {
 
 }  // namespace
 
-const Method kSchlick{"schlick", "x / (n - n*x + x)", "Schlick 1994", 2.0, prepare_schlick,
+const Method kSchlick{"schlick", "x / (n - n*x + x)", "Schlick 1994", 2.2, prepare_schlick,
                       eval_schlick};
 
 }  // namespace specula::cosn
