@@ -85,6 +85,17 @@ Frame::Frame(Frame&&) noexcept = default;
 Frame& Frame::operator=(Frame&&) noexcept = default;
 
 const FrameDesc& Frame::desc() const { return state_->desc; }
+
+void Frame::reset() {
+  State& s = *state_;
+  s.pending.clear();
+  s.draws.clear();
+  s.triangles.clear();
+  s.slot_draw.clear();
+  s.planes.clear();
+  for (auto& bin : s.bins) bin.clear();
+  s.stats = FrameStats{};
+}
 int Frame::tiles_x() const { return state_->tiles_x; }
 int Frame::tiles_y() const { return state_->tiles_y; }
 const FrameStats& Frame::stats() const { return state_->stats; }
@@ -234,6 +245,17 @@ void Frame::render_tiles_erased(const ShaderCalls& shader, const Target& target,
     w.stats.shade_seconds += std::chrono::duration<double>(t2 - t1).count();
     w.stats.resolve_seconds += std::chrono::duration<double>(t3 - t2).count();
   }
+}
+
+void Frame::rasterize_tiles(int first, int last, TileWorker& worker) const {
+  const State& s = *state_;
+  TileWorker::State& w = *worker.state_;
+  first = std::max(first, 0);
+  last = std::min(last, static_cast<int>(s.bins.size()));
+  const ShaderCalls none;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int tile = first; tile < last; ++tile) rasterize_tile(s, tile, none, w);
+  w.stats.raster_seconds += seconds_since(t0);
 }
 
 }  // namespace specula::raster

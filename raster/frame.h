@@ -81,6 +81,9 @@ struct Target {
   Format format = Format::rgba8_srgb;
   void* pixels = nullptr;
   std::size_t row_stride_bytes = 0;
+  // `pixels` points at image row first_row (a band of the image, e.g. for a thread or a test);
+  // only tiles whose pixel rows lie in the band may be rendered into it. 0: the whole image.
+  int first_row = 0;
 };
 
 // Counters and per-stage times. Times are seconds of the thread(s) that ran the stage.
@@ -150,6 +153,9 @@ class Frame {
   Frame& operator=(Frame&&) noexcept;
 
   const FrameDesc& desc() const;
+  // Drops every draw, triangle and bin and zeroes stats(), keeping the allocations: one Frame
+  // can serve a render loop without reallocating.
+  void reset();
   void add_draw(const DrawInput& draw);  // keeps the spans until prepare()
   void prepare();                        // stage 1 for every draw added since construction
 
@@ -164,6 +170,10 @@ class Frame {
                     TileWorker& worker) const {
     render_tiles_erased(shader_calls(shader), target, first, last, worker);
   }
+  // Stage 2 only, without a shader (a depth pre-pass; also how bench/ measures raster speed): the
+  // tiles' visibility buffers are filled and thrown away; draws with needs_discard are drawn as
+  // if they discarded nothing.
+  void rasterize_tiles(int first, int last, TileWorker& worker) const;
   // All tiles on the calling thread; worker stats merged into stats().
   template <class Shader>
   void render(const Shader& shader, const Target& target) {
