@@ -10,10 +10,9 @@
 
 #include "apps/command.h"
 #include "apps/image_output.h"
+#include "apps/scene_argument.h"
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
-#include "scene/gltf_import.h"
-#include "scene/scene_load_error.h"
 #include "scene/scene_summary.h"
 
 namespace specula::cli {
@@ -36,26 +35,6 @@ struct RenderArgs {
   bool info = false;
   bool stats = false;
 };
-
-Scene load_scene(const RenderArgs& a) {
-  if (is_builtin_scene_name(a.scene)) {
-    try {
-      return builtin_scene(a.scene);
-    } catch (const std::invalid_argument& e) {
-      throw Failure(e.what());
-    }
-  }
-  GltfImportOptions gltf;
-  gltf.scene = a.scene_index;
-  std::vector<std::string> warnings;
-  try {
-    Scene scene = import_gltf(a.scene, gltf, warnings);
-    for (const std::string& w : warnings) std::fprintf(stderr, "specula: warning: %s\n", w.c_str());
-    return scene;
-  } catch (const SceneLoadError& e) {
-    throw Failure(std::string(e.what()) + " (" + builtin_scene_help() + ")");
-  }
-}
 
 RenderOptions to_options(const RenderArgs& a) {
   RenderOptions o;
@@ -87,9 +66,6 @@ void print_choices(const std::vector<MaterialChoice>& choices) {
 }
 
 void run_render(const RenderArgs& a) {
-  if (a.scene_index != -1 && is_builtin_scene_name(a.scene))
-    throw Failure("--scene selects a scene inside a glTF file; built-in scene '" + a.scene +
-                  "' has only one");
   const RenderOptions options = to_options(a);
   try {
     validate_render_options(options);  // before loading: bad values fail fast
@@ -101,7 +77,7 @@ void run_render(const RenderArgs& a) {
     image_format_for(a.output);
     check_output_path(a.output);
   }
-  Scene scene = load_scene(a);
+  Scene scene = load_scene_argument(a.scene, a.scene_index);
   try {
     validate_render_options(scene, options);
   } catch (const std::invalid_argument& e) {
