@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "raster/default_init_allocator.h"
+
 #include "raster/frame.h"
 #include "raster/snap.h"
 #include "raster/triangle_setup.h"
@@ -26,9 +28,9 @@ struct Frame::State {
   std::vector<DrawInput> pending;     // added, not yet prepared
   std::vector<DrawRecord> draws;      // by draw index (submission order)
   // Set-up triangles by slot (submission order; clipped pieces in place of their triangle).
-  std::vector<RasterTriangle> triangles;
+  UninitializedVector<RasterTriangle> triangles;  // written by setup only for kept slots
   std::vector<uint32_t> slot_draw;    // draw index per slot
-  std::vector<float> planes;          // plane_stride(num_varyings) floats per slot
+  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot (kept slots)
   std::vector<std::vector<uint32_t>> bins;  // per tile (row-major): slots in submission order
   FrameStats stats;
 };
