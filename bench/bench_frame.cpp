@@ -4,12 +4,15 @@
 // llvmpipe comparison.
 //
 // Benchmarks are named  frame/SCENE/WIDTHxHEIGHT/lights:L/n:N/MODEL/COSN  where COSN is "exact"
-// or "auto" (the fastest method per material within 1 8-bit level; the label names it).
+// (double pow per lane, the reference), "pow-float" (our exact float lane path, the fastest exact
+// pow the renderer can use) or "auto" (the fastest method per material within 1 8-bit level;
+// the label names it).
 //   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
 //                 4 lights, n = 32, blinn, exact and auto
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
-//                 {phong, blinn} x {exact, auto}  (320 frames: filter with --benchmark_filter)
+//                 {phong, blinn} x {exact, pow-float, auto}  (480 frames: filter with
+//                 --benchmark_filter)
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -123,7 +126,8 @@ int main(int argc, char** argv) {
         for (int lights : {1, 4})
           for (float n : {32.0f, 1000.0f})
             for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
-              for (const char* cosn : {"exact", "auto"}) add({scene, w, h, lights, n, model, cosn});
+              for (const char* cosn : {"exact", "pow-float", "auto"})
+                add({scene, w, h, lights, n, model, cosn});
   } else {
     for (const char* scene : {"sphere:1000", "sphere:100000", "sphere:1000000", "default"})
       for (auto [w, h] : sizes)
