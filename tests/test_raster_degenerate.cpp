@@ -19,6 +19,16 @@ constexpr int kW = 96, kH = 80;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+// The oracle's coverage of draw 0 as sorted (draw, sample index) pairs, the form record_coverage
+// returns.
+std::vector<std::pair<uint32_t, uint32_t>> oracle_hits(const DrawInput& d) {
+  std::vector<std::pair<uint32_t, uint32_t>> hits;
+  for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true}))
+    hits.push_back({0u, static_cast<uint32_t>(s.y * kW + s.x)});
+  std::sort(hits.begin(), hits.end());
+  return hits;
+}
+
 // A good triangle (vertices 0-2), then bad ones; `bad` holds 3 vertices per bad triangle.
 struct Case {
   const char* name;
@@ -93,10 +103,7 @@ TEST(RasterDegenerate, VertexAtWZeroIsClippedLikeTheOracle) {
   FrameDesc desc;
   desc.width = kW, desc.height = kH;
   const auto hits = record_coverage(desc, {d});
-  std::vector<std::pair<uint32_t, uint32_t>> expected;
-  for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true}))
-    expected.push_back({0u, static_cast<uint32_t>(s.y * kW + s.x)});
-  std::sort(expected.begin(), expected.end());
+  const auto expected = oracle_hits(d);
   EXPECT_EQ(hits, expected);
 }
 
@@ -110,10 +117,7 @@ TEST(RasterDegenerate, HugeFiniteCoordinatesMatchTheOracle) {
   FrameDesc desc;
   desc.width = kW, desc.height = kH;
   const auto hits = record_coverage(desc, {d});
-  std::vector<std::pair<uint32_t, uint32_t>> expected;
-  for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true}))
-    expected.push_back({0u, static_cast<uint32_t>(s.y * kW + s.x)});
-  std::sort(expected.begin(), expected.end());
+  const auto expected = oracle_hits(d);
   EXPECT_EQ(hits, expected);
   std::vector<OracleSample> huge;
   oracle_rasterize_triangle(d, 0, {kW, kH, true}, huge);
