@@ -2,6 +2,10 @@
 // (cosn_peers.h), all measured by Google Benchmark in the same run; inputs in the highlight lobe
 // (x with x^n in [1e-3, 1]) and uniform in [0, 1]; IEEE and FTZ+DAZ modes; speed-up columns
 // (peer ns / method ns) and the uniform/lobe ratio in IEEE mode (the subnormal cliff).
+// Our methods are timed two ways over the same 1024 inputs: through the span entry
+// (cosn::eval over spans, one call for all 1024: what a shader that collects its x values calls;
+// the speed-ups use this figure) and one Method::eval call per eight lanes (the "call" column).
+// The peers are a loop of eight-lane calls (that is their API).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -77,6 +81,17 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
                                          ScopedFlushDenormals mode(ftz);
                                          alignas(32) float out[8 * kVectors];
                                          for (auto _ : state) {
+                                           cosn::eval(p, xs, out);
+                                           benchmark::DoNotOptimize(out);
+                                           benchmark::ClobberMemory();
+                                         }
+                                       })
+              ->MinTime(min_time);
+          benchmark::RegisterBenchmark(key(std::string(m->name) + "@call", n, input, ftz).c_str(),
+                                       [p, &xs, ftz](benchmark::State& state) {
+                                         ScopedFlushDenormals mode(ftz);
+                                         alignas(32) float out[8 * kVectors];
+                                         for (auto _ : state) {
                                            for (int i = 0; i < kVectors; ++i)
                                              cosn::eval(p, F8::loadu(&xs[8 * i])).store(&out[8 * i]);
                                            benchmark::DoNotOptimize(out);
@@ -84,7 +99,7 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
                                          }
                                        })
               ->MinTime(min_time);
-          ++total;
+          total += 2;
         }
         for (const PowPeer& peer : peers) {
           const float nf = static_cast<float>(n);
@@ -116,26 +131,28 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
   std::fprintf(stderr, "\n");
 
   std::printf("cos^n bench: ns per eight lanes (Google Benchmark CPU time, min time %.3g s per "
-              "entry, one thread, %s lanes); xPEER = PEER ns / method ns\n",
+              "entry, one thread, %s lanes); ns/8: method through the span entry (1024 values per call), call: one Method::eval call per eight lanes; xPEER = PEER ns / method span ns\n",
               min_time, kLaneIsa);
   for (const PowPeer& peer : peers) std::printf("  %-10s %s\n", peer.name, peer.detail);
-  std::string table = "method,n,input,mode,ns_per_8";
+  std::string table = "method,n,input,mode,ns_per_8,ns_per_8_per_call";
   for (const PowPeer& peer : peers) table += std::string(",speedup_vs_") + peer.name;
   table += "\n";
   for (const char* input : kInputs) {
     for (bool ftz : {false, true}) {
-      std::printf("\n[%s inputs, %s]\n%-18s %7s %9s", input, ftz ? "FTZ+DAZ" : "IEEE", "method", "n", "ns/8");
+      std::printf("\n[%s inputs, %s]\n%-18s %7s %9s %9s", input, ftz ? "FTZ+DAZ" : "IEEE", "method", "n",
+                  "ns/8", "call");
       for (const PowPeer& peer : peers) std::printf(" %11s", (std::string("x") + peer.name).c_str());
       std::printf("\n");
       for (double n : ns) {
         for (const PowPeer& peer : peers)
-          std::printf("%-18s %7g %9.2f\n", (std::string("(") + peer.name + ")").c_str(), n,
-                      collector.ns[key(peer.name, n, input, ftz)]);
+          std::printf("%-18s %7g %9.2f %9s\n", (std::string("(") + peer.name + ")").c_str(), n,
+                      collector.ns[key(peer.name, n, input, ftz)], "");
         for (const cosn::Method* m : methods) {
           const double t = collector.ns[key(std::string(m->name), n, input, ftz)];
-          std::printf("%-18s %7g %9.2f", std::string(m->name).c_str(), n, t);
-          std::string row = format("%s,%g,%s,%s,%.4f", std::string(m->name).c_str(), n, input,
-                                   ftz ? "ftz" : "ieee", t);
+          const double call = collector.ns[key(std::string(m->name) + "@call", n, input, ftz)];
+          std::printf("%-18s %7g %9.2f %9.2f", std::string(m->name).c_str(), n, t, call);
+          std::string row = format("%s,%g,%s,%s,%.4f,%.4f", std::string(m->name).c_str(), n, input,
+                                   ftz ? "ftz" : "ieee", t, call);
           for (const PowPeer& peer : peers) {
             const double s = collector.ns[key(peer.name, n, input, ftz)] / t;
             std::printf(" %11.1f", s);
@@ -147,8 +164,8 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
       }
     }
   }
-  std::printf("\n[subnormal cliff, IEEE mode: uniform ns / lobe ns (target <= 1.5)]\n%-18s %7s %9s %9s %7s\n",
-              "method", "n", "lobe", "uniform", "ratio");
+  std::printf("\n[subnormal cliff, IEEE mode, span entry: uniform ns / lobe ns (target <= 1.5)]\n"
+              "%-18s %7s %9s %9s %7s\n", "method", "n", "lobe", "uniform", "ratio");
   for (double n : ns)
     for (const cosn::Method* m : methods) {
       const double lobe = collector.ns[key(std::string(m->name), n, "lobe", false)];

@@ -9,12 +9,16 @@
 //   below 2^-24 are returned as 0, so no method produces subnormals.
 //
 // Use: prepare(method, n) once per material (per exponent), then eval(prepared, x) per eight
-// pixels. `Prepared::bound` is a certified upper bound of max |eval(x) - x^n| over x in [0, 1]
+// pixels, or eval(prepared, xs, ys) for a whole span of values collected first (faster: the
+// method's kernel runs inlined in one loop with its constants in registers, no call per eight). `Prepared::bound` is a certified upper bound of max |eval(x) - x^n| over x in [0, 1]
 // for that exact n, so the renderer can pick the cheapest method a scene cannot tell apart.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -43,7 +47,13 @@ struct Method {
   // reference machine; only the order matters).
   double nominal_ns;
   Prepared (*prepare)(double n);
+  // Eight lanes, one call each (p.method must be this method).
   F8 (*eval)(const Prepared& p, F8 x);
+  // y[i] = eval(p, x[i]) lane for lane, bit for bit, for i in [0, count); any count (the tail
+  // below a multiple of 8 uses masked loads/stores: nothing outside x[0, count) is read, nothing
+  // outside y[0, count) is written). x == y (in place) is allowed, other overlap is not. No
+  // alignment needed. Thread-safe (reads p only).
+  void (*eval_span)(const Prepared& p, const float* x, float* y, std::size_t count);
 };
 
 // Every method, in a stable order (the order of the tables).
@@ -54,6 +64,14 @@ const Method* find_method(std::string_view name);
 
 inline Prepared prepare(const Method& m, double n) { return m.prepare(n); }
 inline F8 eval(const Prepared& p, F8 x) { return p.method->eval(p, x); }
+// y[i] = cosn(x[i], n) for every i, as Method::eval_span; y.size() must equal x.size() (else
+// std::invalid_argument, nothing written). x and y may be the same span.
+inline void eval(const Prepared& p, std::span<const float> x, std::span<float> y) {
+  if (x.size() != y.size())
+    throw std::invalid_argument("cosn::eval: " + std::to_string(x.size()) + " inputs but " +
+                                std::to_string(y.size()) + " outputs");
+  p.method->eval_span(p, x.data(), y.data(), x.size());
+}
 
 // The double-precision reference with the cosn rule: 0 for x <= 0 or NaN, 1 for x >= 1, else
 // std::pow(x, n) with n clamped to [0, 10000]. No flush below 2^-24 (that is the methods' rule).

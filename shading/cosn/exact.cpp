@@ -20,17 +20,20 @@ Prepared prepare_exact(double n) {
   return p;
 }
 
-F8 eval_exact(const Prepared& p, F8 x) {
-  const double n = detail::get_double(p, 0);
-  alignas(32) float in[8], out[8];
-  x.store(in);
-  for (int i = 0; i < 8; ++i) out[i] = static_cast<float>(reference(in[i], n));
-  return detail::apply_contract(x, F8::load(out));
-}
+struct ExactKernel {
+  double n;
+  explicit ExactKernel(const Prepared& p) : n(detail::get_double(p, 0)) {}
+  F8 operator()(F8 x) const {
+    alignas(32) float in[8], out[8];
+    x.store(in);
+    for (int i = 0; i < 8; ++i) out[i] = static_cast<float>(reference(in[i], n));
+    return detail::apply_contract(x, F8::load(out));
+  }
+};
 
 }  // namespace
 
 const Method kExact{"exact", "(float) std::pow((double) x, n)", "C library pow (double)", 99.0,
-                    prepare_exact, eval_exact};
+                    prepare_exact, detail::eval_lanes<ExactKernel>, detail::eval_span<ExactKernel>};
 
 }  // namespace specula::cosn

@@ -53,27 +53,31 @@ Prepared prepare_precise(double n) {
                                                                 k::kExp2P5RelError);
 }
 
-F8 eval_fast(const Prepared& p, F8 x) {
-  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q2, k::kExp2P3));
-}
-F8 eval_mid(const Prepared& p, F8 x) {
-  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q4, k::kExp2P3));
-}
-F8 eval_precise(const Prepared& p, F8 x) {
-  return detail::apply_contract(x, detail::pow_exp2_log2(x, F8(p.n), k::kLog2Q7, k::kExp2P5));
-}
+// One tier: log2 polynomial Q, exp2 polynomial P.
+template <const auto& Q, const auto& P>
+struct Exp2LogKernel {
+  F8 n;
+  explicit Exp2LogKernel(const Prepared& p) : n(p.n) {}
+  F8 operator()(F8 x) const { return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P)); }
+};
+using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2P3>;
+using MidKernel = Exp2LogKernel<k::kLog2Q4, k::kExp2P3>;
+using PreciseKernel = Exp2LogKernel<k::kLog2Q7, k::kExp2P5>;
 
 }  // namespace
 
 const Method kExp2PolyFast{"exp2-poly-fast", "exp2(n log2 x), log2 deg 3, exp2 deg 3 (minimax)",
                            "minimax fit (this project), musl reduction (Nagy 2017)", 4.6,
-                           prepare_fast, eval_fast};
+                           prepare_fast, detail::eval_lanes<FastKernel>,
+                           detail::eval_span<FastKernel>};
 const Method kExp2PolyMid{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
                           "minimax fit (this project), musl reduction (Nagy 2017)", 5.2,
-                          prepare_mid, eval_mid};
+                          prepare_mid, detail::eval_lanes<MidKernel>,
+                          detail::eval_span<MidKernel>};
 const Method kExp2PolyPrecise{"exp2-poly-precise",
                               "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
                               "minimax fit (this project), musl reduction (Nagy 2017)", 6.8,
-                              prepare_precise, eval_precise};
+                              prepare_precise, detail::eval_lanes<PreciseKernel>,
+                              detail::eval_span<PreciseKernel>};
 
 }  // namespace specula::cosn

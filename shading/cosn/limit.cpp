@@ -62,25 +62,32 @@ Prepared prepare_limit_corrected(double n) {
   return prepare_with_k(kLimitCorrected, n, ceil_log2(detail::clamp_exponent(n)), true);
 }
 
-F8 eval_limit(const Prepared& p, F8 x) {
-  const F8 d = F8(1.0f) - x;
-  // Complement of the base, clamped to 1 (base >= 0); NaN -> 1 (min returns its 2nd operand).
-  F8 db = min(d * fma(F8(p.c[1]), d, F8(p.c[0])), F8(1.0f));
-  for (int i = 0; i < p.k; ++i) db = fma(-db, db, db + db);
-  return detail::apply_contract(x, F8(1.0f) - db);
-}
+struct LimitKernel {
+  F8 r, second;  // c[0], c[1]
+  int squarings;
+  explicit LimitKernel(const Prepared& p) : r(p.c[0]), second(p.c[1]), squarings(p.k) {}
+  F8 operator()(F8 x) const {
+    const F8 d = F8(1.0f) - x;
+    // Complement of the base, clamped to 1 (base >= 0); NaN -> 1 (min returns its 2nd operand).
+    F8 db = min(d * fma(second, d, r), F8(1.0f));
+    for (int i = 0; i < squarings; ++i) db = fma(-db, db, db + db);
+    return detail::apply_contract(x, F8(1.0f) - db);
+  }
+};
+constexpr auto eval_limit = detail::eval_lanes<LimitKernel>;
+constexpr auto eval_limit_span = detail::eval_span<LimitKernel>;
 
 }  // namespace
 
 const Method kLimit{"limit", "max(0, 1 - n(1-x)/2^k)^(2^k), 2^k nearest n",
-                    "Lyon 1993", 9.0, prepare_limit, eval_limit};
+                    "Lyon 1993", 9.0, prepare_limit, eval_limit, eval_limit_span};
 const Method kLimitK4{"limit-k4", "max(0, 1 - n(1-x)/16)^16", "Lyon 1993", 3.7,
-                      prepare_limit_k4, eval_limit};
+                      prepare_limit_k4, eval_limit, eval_limit_span};
 const Method kLimitK8{"limit-k8", "max(0, 1 - n(1-x)/256)^256", "Lyon 1993", 7.0,
-                      prepare_limit_k8, eval_limit};
+                      prepare_limit_k8, eval_limit, eval_limit_span};
 const Method kLimitCorrected{"limit-corrected",
                              "max(0, 1 - r d - r(1-r)/2 d^2)^(2^k), d = 1-x, r = n/2^k",
                              "Lyon 1993 + second-order base (this project)", 8.8,
-                             prepare_limit_corrected, eval_limit};
+                             prepare_limit_corrected, eval_limit, eval_limit_span};
 
 }  // namespace specula::cosn

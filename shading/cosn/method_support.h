@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "shading/cosn/cosn.h"
@@ -45,6 +46,27 @@ inline F8 apply_contract(F8 x, F8 y) {
   const M8 keep = (y >= F8(kFlushBelow)) & (x > F8::zero());  // both false on NaN
   y = mask_to_zero(keep, min(y, F8(1.0f)));
   return select(x >= F8(1.0f), F8(1.0f), y);
+}
+
+// The two eval entries of a Method, written once over the method's inline kernel: a type whose
+// constructor takes the Prepared and loads its per-exponent constants into lanes, and whose
+// `F8 operator()(F8 x) const` evaluates eight lanes (contract included). In eval_span the kernel
+// is inlined into the loop, so its constants stay in registers across the whole span.
+template <class Kernel>
+F8 eval_lanes(const Prepared& p, F8 x) {
+  return Kernel(p)(x);
+}
+
+template <class Kernel>
+void eval_span(const Prepared& p, const float* x, float* y, std::size_t count) {
+  const Kernel kernel(p);
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) kernel(F8::loadu(x + i)).storeu(y + i);
+  if (i < count) {
+    // Lanes past the end read as 0 (no memory touched), are evaluated and never stored.
+    const M8 tail = M8::first(static_cast<int>(count - i));
+    store_masked(y + i, tail, kernel(load_masked(x + i, tail)));
+  }
 }
 
 // Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x

@@ -24,7 +24,13 @@ Prepared prepare_pow_float(double n) {
   return p;
 }
 
-F8 eval_pow_float(const Prepared& p, F8 x) {
+struct PowFloatKernel {
+  D8 n;
+  explicit PowFloatKernel(const Prepared& p) : n(detail::get_double(p, 0)) {}
+  F8 operator()(F8 x) const;
+};
+
+inline F8 PowFloatKernel::operator()(F8 x) const {
   const M8 subnormal = x < F8(0x1p-126f);
   const F8 xs = select(subnormal, x * F8(0x1p24f), x);
   const I8 bits = as_int(xs);
@@ -39,7 +45,7 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
   for (int j = 13; j >= 1; j -= 2) series = fma(series, s2, D8(1.0 / j));
   const double two_over_ln2 = 2.0 / std::log(2.0);
   const D8 log2x = fma(s * series, D8(two_over_ln2), D8(e));
-  D8 t = D8(detail::get_double(p, 0)) * log2x;
+  D8 t = n * log2x;
   t = min(max(t, D8(-25.0)), D8(0.0));  // NaN -> -25 (max returns its second operand)
 
   const D8 i = floor(t + D8(0.5));
@@ -58,6 +64,7 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
 
 const Method kPowFloat{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
                        "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 26.0,
-                       prepare_pow_float, eval_pow_float};
+                       prepare_pow_float, detail::eval_lanes<PowFloatKernel>,
+                       detail::eval_span<PowFloatKernel>};
 
 }  // namespace specula::cosn

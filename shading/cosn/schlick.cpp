@@ -26,14 +26,15 @@ Prepared prepare_schlick(double n) {
   return p;
 }
 
-F8 eval_schlick(const Prepared& p, F8 x) {
-  const F8 n(p.n);
-  return detail::apply_contract(x, x / fma(n, F8(1.0f) - x, x));
-}
+struct SchlickKernel {
+  F8 n;
+  explicit SchlickKernel(const Prepared& p) : n(p.n) {}
+  F8 operator()(F8 x) const { return detail::apply_contract(x, x / fma(n, F8(1.0f) - x, x)); }
+};
 
 }  // namespace
 
 const Method kSchlick{"schlick", "x / (n - n*x + x)", "Schlick 1994", 2.2, prepare_schlick,
-                      eval_schlick};
+                      detail::eval_lanes<SchlickKernel>, detail::eval_span<SchlickKernel>};
 
 }  // namespace specula::cosn

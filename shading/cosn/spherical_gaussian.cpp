@@ -44,14 +44,17 @@ Prepared prepare_sg(double n) {
   return p;
 }
 
-F8 eval_sg(const Prepared& p, F8 x) {
-  return detail::apply_contract(x, detail::exp2_poly_clamped(F8(p.c[0]) * (x - F8(1.0f)),
-                                                             k::kExp2P4));
-}
+struct SgKernel {
+  F8 a;
+  explicit SgKernel(const Prepared& p) : a(p.c[0]) {}
+  F8 operator()(F8 x) const {
+    return detail::apply_contract(x, detail::exp2_poly_clamped(a * (x - F8(1.0f)), k::kExp2P4));
+  }
+};
 
 }  // namespace
 
 const Method kSg{"sg", "exp2(a(n) (x - 1)), a(n) minimax-fitted", "Wang et al. 2009 (SG lobes)",
-                 2.9, prepare_sg, eval_sg};
+                 2.9, prepare_sg, detail::eval_lanes<SgKernel>, detail::eval_span<SgKernel>};
 
 }  // namespace specula::cosn

@@ -45,11 +45,20 @@ Prepared prepare_square_multiply(double n) {
   return p;
 }
 
-F8 eval_square_multiply(const Prepared& p, F8 x) {
+struct SquareMultiplyKernel {
+  unsigned integer_part;  // floor(n), k
+  F8 frac;                // c[0]
+  bool has_frac;
+  explicit SquareMultiplyKernel(const Prepared& p)
+      : integer_part(static_cast<unsigned>(p.k)), frac(p.c[0]), has_frac(p.c[0] > 0.0f) {}
+  F8 operator()(F8 x) const;
+};
+
+inline F8 SquareMultiplyKernel::operator()(F8 x) const {
   const F8 d = F8(1.0f) - x;
   F8 base = d, acc = F8::zero();
   bool have_acc = false;
-  for (unsigned bits = static_cast<unsigned>(p.k); bits != 0;) {
+  for (unsigned bits = integer_part; bits != 0;) {
     if (bits & 1u) {
       acc = have_acc ? fma(-acc, base, acc + base) : base;
       have_acc = true;
@@ -58,8 +67,7 @@ F8 eval_square_multiply(const Prepared& p, F8 x) {
     if (bits != 0) base = fma(-base, base, base + base);
   }
   F8 y = F8(1.0f) - acc;  // x^0 = 1 when floor(n) = 0
-  if (p.c[0] > 0.0f)
-    y = y * detail::pow_exp2_log2(x, F8(p.c[0]), k::kLog2Q7, k::kExp2P5);
+  if (has_frac) y = y * detail::pow_exp2_log2(x, frac, k::kLog2Q7, k::kExp2P5);
   return detail::apply_contract(x, y);
 }
 
@@ -68,6 +76,7 @@ F8 eval_square_multiply(const Prepared& p, F8 x) {
 const Method kSquareMultiply{"square-multiply",
                              "x^floor(n) by squaring (complement form) * x^frac(n)",
                              "Knuth 1969 (binary powering)", 10.5, prepare_square_multiply,
-                             eval_square_multiply};
+                             detail::eval_lanes<SquareMultiplyKernel>,
+                             detail::eval_span<SquareMultiplyKernel>};
 
 }  // namespace specula::cosn

@@ -59,21 +59,26 @@ Prepared prepare_table(double n) {
   return p;
 }
 
-F8 eval_table(const Prepared& p, F8 x) {
-  const float* values = p.table->data();
-  const float* slopes = values + kIntervals + 1;
-  // t in [0, kIntervals] (NaN -> 0 via max's second operand), j = floor(t) in [0, kIntervals].
-  const F8 t = min(max((x - F8(p.c[0])) * F8(p.c[1]), F8(0.0f)), F8(static_cast<float>(kIntervals)));
-  const F8 j = floor(t);
-  const I8 idx = to_int(j);
-  const F8 y = fma(gather(slopes, idx), t - j, gather(values, idx));
-  return detail::apply_contract(x, y);
-}
+struct TableKernel {
+  const float* values;  // kIntervals + 1 entries, then kIntervals + 1 slopes
+  F8 x0, inv_h;         // c[0], c[1]
+  explicit TableKernel(const Prepared& p)
+      : values(p.table->data()), x0(p.c[0]), inv_h(p.c[1]) {}
+  F8 operator()(F8 x) const {
+    const float* slopes = values + kIntervals + 1;
+    // t in [0, kIntervals] (NaN -> 0 via max's second operand), j = floor(t) in [0, kIntervals].
+    const F8 t = min(max((x - x0) * inv_h, F8(0.0f)), F8(static_cast<float>(kIntervals)));
+    const F8 j = floor(t);
+    const I8 idx = to_int(j);
+    const F8 y = fma(gather(slopes, idx), t - j, gather(values, idx));
+    return detail::apply_contract(x, y);
+  }
+};
 
 }  // namespace
 
 const Method kTable{"table", "lerp in a 256-interval table of x^n on [2^(-25/n), 1]",
                     "lookup table with lerp (Bishop & Weimer 1986)", 9.6, prepare_table,
-                    eval_table};
+                    detail::eval_lanes<TableKernel>, detail::eval_span<TableKernel>};
 
 }  // namespace specula::cosn
