@@ -3,8 +3,10 @@
 // n clamped to [0, 10000], fractional n and n in [0, 1) included; IEEE and FTZ/DAZ modes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "shading/cosn/cosn.h"
 
@@ -57,6 +59,26 @@ TEST(CosnContract, LanesAreIndependent) {
     const Prepared p = prepare(*m, 12.5);
     const F8 y = eval(p, F8::load(xs));
     for (int i = 0; i < 8; ++i) EXPECT_EQ(y[i], eval(p, F8(xs[i]))[0]) << m->name << " lane " << i;
+  }
+}
+
+// Methods that return their polynomial's value without a min(y, 1) (the exp2-poly short path
+// relies on P(0) < 1 and P increasing) stay <= 1 on every float where t = n log2 x is in
+// [-1/2, 0], the only range where the result can reach 1.
+TEST(CosnContract, ResultsStayAtMostOneOnEveryFloatJustBelowOne) {
+  for (const Method* m : all_methods()) {
+    if (m->name == "exact" || m->name == "pow-float") continue;  // slow, and rounded from double
+    for (double n : {0.25, 3.0, 1000.0, 10000.0}) {
+      const Prepared p = prepare(*m, n);
+      std::vector<float> xs;
+      for (float x = std::max(0.5f, static_cast<float>(std::exp2(-0.5 / n))); x < 1.0f;
+           x = std::nextafter(x, 2.0f))
+        xs.push_back(x);
+      std::vector<float> ys(xs.size());
+      eval(p, xs, ys);
+      const float worst = *std::max_element(ys.begin(), ys.end());
+      EXPECT_LE(worst, 1.0f) << m->name << " n = " << n;
+    }
   }
 }
 

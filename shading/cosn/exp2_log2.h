@@ -32,38 +32,55 @@ inline F8 horner(const float (&c)[N], F8 r) {
   return acc;
 }
 
-// log2 x for positive x (normal or subnormal), with the relative error of Q plus the rounding of
-// the Horner evaluation (tests/test_cosn_polynomials.cpp checks every float of the reduced range).
+// x = m * 2^e for NORMAL positive x (or +inf, x > 1: finite garbage that callers replace):
+// r = m - 1 (exact, Sterbenz) with m in [sqrt(1/2), sqrt(2)), and e as a float.
+struct Log2Reduction {
+  F8 r, e;
+};
+inline Log2Reduction reduce_log2(F8 x) {
+  const I8 bits = as_int(x);
+  // k = floor(log2(x / sqrt(1/2))): the exponent that puts m in [sqrt(1/2), sqrt(2)).
+  const I8 k = (bits - I8(0x3f3504f3)) >> 23;
+  const F8 m = as_float(bits - (k << 23));
+  return {m - F8(1.0f), to_float(k)};
+}
+
+// log2 x for normal positive x, with the relative error of Q plus the rounding of the Horner
+// evaluation (tests/test_cosn_polynomials.cpp checks every float of the reduced range).
+template <std::size_t NQ>
+inline F8 log2_poly_normal(F8 x, const float (&q)[NQ]) {
+  const Log2Reduction red = reduce_log2(x);
+  return fma(red.r, horner(q, red.r), red.e);
+}
+
+// log2 x for positive x (normal or subnormal), as log2_poly_normal.
 // Other inputs give a finite or NaN value that apply_contract masks.
 template <std::size_t NQ>
 inline F8 log2_poly(F8 x, const float (&q)[NQ]) {
   // Subnormal x (only matters for n < 0.2, where x^n can exceed 2^-24): scaled by 2^24 on a
   // branch that is almost never taken, to keep the common path short.
-  F8 e_offset = F8::zero();
   const M8 subnormal = x < F8(0x1p-126f);
-  if (any(subnormal)) {
-    x = select(subnormal, x * F8(0x1p24f), x);
-    e_offset = mask_to_zero(subnormal, F8(24.0f));
-  }
-  const I8 bits = as_int(x);
-  // k = floor(log2(x / sqrt(1/2))): the exponent that puts m in [sqrt(1/2), sqrt(2)).
-  const I8 k = (bits - I8(0x3f3504f3)) >> 23;
-  const F8 m = as_float(bits - (k << 23));
-  const F8 e = to_float(k) - e_offset;
-  const F8 r = m - F8(1.0f);
-  return fma(r, horner(q, r), e);
+  if (!any(subnormal)) return log2_poly_normal(x, q);
+  const Log2Reduction red = reduce_log2(select(subnormal, x * F8(0x1p24f), x));
+  return fma(red.r, horner(q, red.r), red.e - mask_to_zero(subnormal, F8(24.0f)));
 }
 
-// 2^t for t clamped to [-25, +inf), with the relative error of P plus the Horner rounding.
+// 2^t for t in [-125, 0] (a normal result), with the relative error of P plus the Horner
+// rounding; t > 0 gives garbage (possibly inf or NaN bits) that callers replace.
 template <std::size_t NP>
-inline F8 exp2_poly_clamped(F8 t, const float (&p)[NP]) {
-  // NaN -> -25 (max returns its second operand). t > 0 only for x > 1, which the contract
-  // replaces by 1, so there is no upper clamp.
-  t = max(t, F8(-25.0f));
+inline F8 exp2_poly(F8 t, const float (&p)[NP]) {
   const F8 i = round(t);
   const F8 f = t - i;  // exact: |f| <= 1/2 and t, i are multiples of ulp(t)
   const F8 y = horner(p, f);
   return as_float(as_int(y) + (to_int(i) << 23));
+}
+
+// 2^t for t clamped to [-25, +inf), as exp2_poly.
+template <std::size_t NP>
+inline F8 exp2_poly_clamped(F8 t, const float (&p)[NP]) {
+  // NaN -> -25 (max returns its second operand). t > 0 only for x > 1, which the contract
+  // replaces by 1, so there is no upper clamp.
+  return exp2_poly(max(t, F8(-25.0f)), p);
 }
 
 // x^n, before the contract (callers apply_contract).

@@ -34,8 +34,17 @@ double pow_exp2_log2_bound(double log_rel, double exp_rel) {
 namespace {
 namespace k = coefficients;
 
+// Exponents from which the short path applies (see Exp2LogKernel): n >= 1/4, so that
+// 2^(-25/n) >= 2^-100 is normal and subnormal x, whose x^n < 2^-31, may be flushed with it.
+constexpr float kShortPathFrom = 0.25f;
+
+// c[0] = x0 = 2^(-25/n) rounded to float, k = 1 where the short path applies (n >= 1/4).
 Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
   Prepared p = detail::prepared_for(m, n);
+  if (p.n >= kShortPathFrom) {
+    p.k = 1;
+    p.c[0] = static_cast<float>(std::exp2(-25.0 / p.n));
+  }
   p.bound = detail::pow_exp2_log2_bound(q_err + detail::kPolySlack, p_err + detail::kPolySlack);
   return p;
 }
@@ -54,11 +63,25 @@ Prepared prepare_precise(double n) {
 }
 
 // One tier: log2 polynomial Q, exp2 polynomial P.
+// Short path (n >= 1/4): x is raised to x0 = 2^(-25/n) first. That maps NaN, x <= 0, subnormal
+// and tiny x to x0, whose result (~2^-25, true value below 2^-25 (1 + 1e-3)) the flush turns
+// into 0, and it keeps t = n log2 x >= -25 (1 + rho) without clamping t. Results for x in
+// [x0, 1) are the ones of the general path bit for bit (there t >= -25 needs no clamp; below
+// x0 both flush). y <= 1 needs no min where P(0) < 1, P increasing on [-1/2, 0] (then for
+// t in [-1/2, 0], Horner rounds a value below P(0) to at most P(0); for t < -1/2, y <= P(1/2)/2).
 template <const auto& Q, const auto& P>
 struct Exp2LogKernel {
-  F8 n;
-  explicit Exp2LogKernel(const Prepared& p) : n(p.n) {}
-  F8 operator()(F8 x) const { return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P)); }
+  static constexpr bool kMayExceedOne = !(P[0] < 1.0f);
+  F8 n, x0;
+  bool short_path;
+  explicit Exp2LogKernel(const Prepared& p) : n(p.n), x0(p.c[0]), short_path(p.k == 1) {}
+  F8 operator()(F8 x) const {
+    if (!short_path) return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P));
+    F8 y = detail::exp2_poly(n * detail::log2_poly_normal(max(x, x0), Q), P);  // NaN -> x0
+    if constexpr (kMayExceedOne) y = min(y, F8(1.0f));
+    y = mask_to_zero(y >= F8(detail::kFlushBelow), y);
+    return select(x >= F8(1.0f), F8(1.0f), y);  // x > 1 and +inf: y is garbage there
+  }
 };
 using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2P3>;
 using MidKernel = Exp2LogKernel<k::kLog2Q4, k::kExp2P3>;
