@@ -12,9 +12,11 @@
 // Source: the span walk as in C. Hecker, "Perspective texture mapping", Game Developer 1995 (the
 // floor-divide stepper); edges and rule as in triangle_setup.h.
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <limits>
 
+#include "raster/block_raster.h"
 #include "raster/fixed_point.h"
 #include "raster/frame_state.h"
 #include "raster/interpolate.h"
@@ -74,6 +76,66 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
     if (y_first >= y_last) continue;
     const int x_min = std::max(t.x_begin, tx0), x_max = std::min(t.x_end, tx1);
+    const bool discard = t.discard && shader.discard != nullptr;
+    const I8 slot8(static_cast<int32_t>(slot));
+    const F8 zx(t.zx), x0(t.x0);
+    const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
+    // Depth test and write of the samples `in` of the 8 at (x .. x+7, y); row = tile row base - tx0.
+    auto write8 = [&](int x, int y, int row, F8 z_row, M8 in) {
+      const F8 dx = (F8(static_cast<float>(x)) + lane_x) - x0;
+      const F8 z = fma(zx, dx, z_row);
+      float* depth = &w.depth[row + x];
+      int32_t* ids = &w.slot[row + x];
+      const F8 old = F8::loadu(depth);
+      M8 pass = in & (z >= old);
+      if (none(pass)) return;
+      if (discard) {
+        interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot8,
+                    I8(x) + I8::step(), I8(y), w.batch);
+        w.batch.mask = pass;
+        w.batch.draw = frame.draws[t.draw].draw_id;
+        pass = andnot(pass, shader.discard(shader.shader, w.batch));
+        if (none(pass)) return;
+      }
+      passed += static_cast<uint64_t>(count(pass));
+      // Full-width read-modify-write: lanes outside `in` keep their values (the buffer has 8
+      // samples of padding after the last row).
+      select(pass, z, old).storeu(depth);
+      select(pass, slot8, I8::loadu(ids)).storeu(ids);
+    };
+    auto z_of_row = [&](int y) {
+      const float dy = (static_cast<float>(y) + 0.5f) - t.y0;
+      return fma(F8(t.zy), F8(dy), F8(t.z0));
+    };
+
+    if (uses_block_path(t)) {
+      // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
+      const int x_first = x_min & ~7;
+      I8 e_row[3], e_step_x[3], e_step_y[3];
+      for (int k = 0; k < 3; ++k) {
+        const int64_t e = int64_t{t.a[k]} * (256 * int64_t{x_first} + 128) +
+                          int64_t{t.b[k]} * (256 * int64_t{y_first} + 128) + t.c[k];
+        assert(e >= -kBlockEdgeBound && e <= kBlockEdgeBound);
+        e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * t.a[k]);
+        e_step_x[k] = I8(8 * 256 * t.a[k]);
+        e_step_y[k] = I8(256 * t.b[k]);
+      }
+      const I8 x_end8(x_max);
+      for (int y = y_first; y < y_last; ++y) {
+        I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
+        const F8 z_row = z_of_row(y);
+        const int row = (y - ty0) * kTileSize - tx0;
+        for (int x = x_first; x < x_max; x += 8) {
+          // Covered: every E >= 0 (sign bits clear), and the sample is left of the tile's end.
+          const M8 in = ((e0 | e1 | e2) > I8(-1)) & ((I8(x) + I8::step()) < x_end8);
+          if (any(in)) write8(x, y, row, z_row, in);
+          e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
+        }
+        for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
+      }
+      continue;
+    }
+
     // Each edge bounds the row from the left (a > 0: x >= -q), from the right (a < 0: x < q + 1)
     // or not at all (a == 0, its rows were decided in setup); masks select without branches.
     EdgeWalk edge[3];
@@ -90,11 +152,6 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       edge[k].start(n, 256 * b, 256 * (a > 0 ? a : -a));
     }
     constexpr int64_t kFar = int64_t{1} << 40;  // beyond any sample coordinate
-    const bool discard = t.discard && shader.discard != nullptr;
-    const I8 slot8(static_cast<int32_t>(slot));
-    const F8 zx(t.zx), x0(t.x0);
-    const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
-
     for (int y = y_first; y < y_last; ++y) {
       int64_t xl = x_min, xr = x_max;
       for (int k = 0; k < 3; ++k) {
@@ -104,32 +161,10 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         edge[k].next_row();
       }
       if (xl >= xr) continue;
-      const float dy = (static_cast<float>(y) + 0.5f) - t.y0;
-      const F8 z_row = fma(F8(t.zy), F8(dy), F8(t.z0));
+      const F8 z_row = z_of_row(y);
       const int row = (y - ty0) * kTileSize - tx0;
-      for (int x = static_cast<int>(xl); x < xr; x += 8) {
-        const M8 in_span = M8::first(static_cast<int>(xr) - x);
-        const F8 dx = (F8(static_cast<float>(x)) + lane_x) - x0;
-        const F8 z = fma(zx, dx, z_row);
-        float* depth = &w.depth[row + x];
-        int32_t* ids = &w.slot[row + x];
-        const F8 old = F8::loadu(depth);
-        M8 pass = in_span & (z >= old);
-        if (none(pass)) continue;
-        if (discard) {
-          interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot8,
-                      I8(x) + I8::step(), I8(y), w.batch);
-          w.batch.mask = pass;
-          w.batch.draw = frame.draws[t.draw].draw_id;
-          pass = andnot(pass, shader.discard(shader.shader, w.batch));
-          if (none(pass)) continue;
-        }
-        passed += static_cast<uint64_t>(count(pass));
-        // Full-width read-modify-write: lanes past the span keep their values (the buffer has 8
-        // samples of padding after the last row).
-        select(pass, z, old).storeu(depth);
-        select(pass, slot8, I8::loadu(ids)).storeu(ids);
-      }
+      for (int x = static_cast<int>(xl); x < xr; x += 8)
+        write8(x, y, row, z_row, M8::first(static_cast<int>(xr) - x));
     }
   }
   w.stats.samples_depth_passed += passed;

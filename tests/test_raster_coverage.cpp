@@ -4,7 +4,9 @@
 #include <random>
 #include <vector>
 
+#include "raster/block_raster.h"
 #include "raster/frame.h"
+#include "raster/snap.h"
 #include "tests/raster_test_helpers.h"
 #include "tests/support/oracle_rasterizer.h"
 
@@ -159,6 +161,75 @@ TEST(RasterCoverage, RandomTrianglesMatchOracleSampleForSample) {
     }
   }
   EXPECT_GT(total_samples, 100000u);  // the cases really draw something
+}
+
+// Small triangles take the int32 block test (raster/block_raster.h), larger ones the span walk;
+// both must match the oracle, in particular at the size limit (vertex boxes of exactly 64 samples
+// and 1/256 sample more), across tile borders, and at a right viewport edge that is not a
+// multiple of 8 samples (the block path's last block reaches past it).
+TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr double kLimit = raster::kBlockMaxExtent / 256.0;           // 64 samples
+  const double extents[] = {kLimit, kLimit + 1.0 / 256, kLimit - 1.0 / 256, 10.0, 1.5, 40.0};
+  for (const int width : {kW, 250}) {
+    // The power-of-two width keeps positions exact (the extents really are on the limit); 250
+    // puts the right edge of the last tile at a sample that is not a multiple of 8.
+    std::vector<glm::vec4> positions;
+    int block = 0, span = 0, at_limit = 0;
+    for (int i = 0; i < 600; ++i) {
+      const double ex = extents[i % 6], ey = extents[(i / 6) % 6];
+      // 24.8 positions; every fourth triangle on half samples (edges through sample centres).
+      const double step = i % 4 == 0 ? 2.0 : 256.0;
+      auto grid = [step](double v) { return std::round(v * step) / step; };
+      // Vertex 0 near a tile border (multiples of 64 samples) or the right viewport edge.
+      const double bx = i % 3 == 2 ? width - ex * u(rng) : 64.0 * static_cast<int>(u(rng) * 5) - ex * u(rng);
+      const double x0 = grid(bx), y0 = grid(64.0 * static_cast<int>(u(rng) * 3) - ey * u(rng));
+      const double sx[3] = {x0, x0 + ex, grid(x0 + ex * u(rng))};
+      const double sy[3] = {y0, grid(y0 + ey * u(rng)), y0 + ey};
+      int32_t min_x = INT32_MAX, max_x = INT32_MIN, min_y = INT32_MAX, max_y = INT32_MIN;
+      for (int k = 0; k < 3; ++k) {
+        const double nx = 2.0 * sx[k] / width - 1.0, ny = 1.0 - 2.0 * sy[k] / kH;
+        positions.push_back(glm::vec4(static_cast<float>(nx), static_cast<float>(ny), 0.0f, 1.0f));
+        const raster::SnappedVertex v = raster::snap_vertex(glm::dvec4(positions.back()), {width, kH});
+        min_x = std::min(min_x, v.x), max_x = std::max(max_x, v.x);
+        min_y = std::min(min_y, v.y), max_y = std::max(max_y, v.y);
+      }
+      const int32_t extent = std::max(max_x - min_x, max_y - min_y);
+      (extent <= raster::kBlockMaxExtent ? block : span) += 1;
+      at_limit += extent == raster::kBlockMaxExtent;
+    }
+    std::vector<uint32_t> indices(positions.size());
+    for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<uint32_t>(k);
+    std::vector<DrawInput> draws;
+    for (std::size_t t = 0; t < positions.size() / 3; ++t) {
+      DrawInput d;
+      d.positions = std::span<const glm::vec4>(positions).subspan(3 * t, 3);
+      d.indices = std::span<const uint32_t>(indices).subspan(0, 3);
+      d.cull = CullMode::none;
+      d.draw_id = static_cast<uint32_t>(t);
+      draws.push_back(d);
+    }
+    FrameDesc desc;
+    desc.width = width, desc.height = kH;
+    const auto fast = record_coverage(desc, draws);
+    std::vector<std::pair<uint32_t, uint32_t>> oracle;
+    for (const DrawInput& d : draws)
+      for (const OracleSample& s : oracle_rasterize(d, {width, kH, true}))
+        oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * width + s.x)});
+    std::sort(oracle.begin(), oracle.end());
+    EXPECT_GT(block, 300) << "width " << width;  // both paths really run
+    EXPECT_GT(span, 100) << "width " << width;
+    if (width == kW) {
+      EXPECT_GT(at_limit, 50);
+    }
+    EXPECT_GT(oracle.size(), 100000u);
+    ASSERT_EQ(fast.size(), oracle.size()) << "width " << width;
+    for (std::size_t k = 0; k < fast.size(); ++k)
+      ASSERT_EQ(fast[k], oracle[k]) << "width " << width << ", hit " << k << ": triangle "
+                                    << fast[k].first << " sample " << fast[k].second % width << ","
+                                    << fast[k].second / width;
+  }
 }
 
 // The visibility-buffer path (no discard) covers the same samples as the oracle's union.
