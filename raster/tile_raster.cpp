@@ -88,8 +88,10 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       int32_t* ids = &w.slot[row + x];
       const F8 old = F8::loadu(depth);
       M8 pass = in & (z >= old);
-      if (none(pass)) return;
+      // No early out unless a shader call can be saved: the pass mask is data dependent and a
+      // branch on it mispredicts more than the stores below cost.
       if (discard) {
+        if (none(pass)) return;
         interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot8,
                     I8(x) + I8::step(), I8(y), w.batch);
         w.batch.mask = pass;
@@ -128,7 +130,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         for (int x = x_first; x < x_max; x += 8) {
           // Covered: every E >= 0 (sign bits clear), and the sample is left of the tile's end.
           const M8 in = ((e0 | e1 | e2) > I8(-1)) & ((I8(x) + I8::step()) < x_end8);
-          if (any(in)) write8(x, y, row, z_row, in);
+          write8(x, y, row, z_row, in);
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
         }
         for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
