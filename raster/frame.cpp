@@ -21,20 +21,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 constexpr unsigned kInvalidVertex = 1u << 31;  // outcode bit: NaN or inf component
-
-// Post-transform vertices of one draw, plus the vertices clipping creates.
-struct ScreenVertices {
-  std::vector<int32_t> x, y;
-  std::vector<float> depth, inv_w, varyings;
-  void push(const SnappedVertex& s) {
-    x.push_back(s.x), y.push_back(s.y), depth.push_back(s.depth), inv_w.push_back(s.inv_w);
-  }
-  void resize(std::size_t n) { x.resize(n), y.resize(n), depth.resize(n), inv_w.resize(n); }
-  SetupVertices view(int num_varyings, const float* vary) const {
-    return {x.data(), y.data(), depth.data(), inv_w.data(), vary, num_varyings};
-  }
-};
-
 }  // namespace
 
 FrameStats& FrameStats::operator+=(const FrameStats& o) {
@@ -116,9 +102,22 @@ void Frame::prepare() {
   const int nv = s.desc.num_varyings;
   const int stride = plane_stride(nv);
   const ClipVolume volume(s.viewport, s.desc.far_plane);
-  ScreenVertices screen, clipped;
-  std::vector<unsigned> outcode;
-  std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
+  // Scratch kept in State: a frame drawn again (Frame::reset) allocates and page-faults nothing.
+  PrepareScratch& scratch = s.scratch;
+  ScreenVertices &screen = scratch.screen, &clipped = scratch.clipped;
+  auto& outcode = scratch.outcode;
+  auto &batch_index = scratch.batch_index, &batch_slot = scratch.batch_slot;
+  auto &clip_index = scratch.clip_index, &clip_slot = scratch.clip_slot;
+  auto& keep_slot = scratch.keep_slot;
+  // Room for every triangle up front (only clipping can add more): growing per draw copied the
+  // arrays and faulted in fresh pages again and again (1M-triangle scenes, 50 draws).
+  {
+    std::size_t total = s.triangles.size();
+    for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
+    s.triangles.reserve(total);
+    s.slot_draw.reserve(total);
+    s.planes.reserve(total * static_cast<std::size_t>(stride));
+  }
 
   for (const DrawInput& draw : s.pending) {
     const uint32_t draw_index = static_cast<uint32_t>(s.draws.size());
@@ -195,7 +194,7 @@ void Frame::prepare() {
     s.slot_draw.resize(next_slot, draw_index);
     s.planes.resize(static_cast<std::size_t>(next_slot) * stride);
     const SetupDraw setup{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard};
-    std::vector<uint8_t> keep_slot(next_slot - first_slot, 0);  // by slot - first_slot
+    keep_slot.assign(next_slot - first_slot, 0);  // by slot - first_slot
     auto run = [&](const SetupVertices& vertices, const std::vector<uint32_t>& index,
                    const std::vector<uint32_t>& slot) {
       for (std::size_t i = 0; i < slot.size(); i += 8) {

@@ -21,6 +21,28 @@ struct DrawRecord {
   bool needs_discard = false;
 };
 
+// Post-transform vertices of one draw, plus the vertices clipping creates.
+struct ScreenVertices {
+  UninitializedVector<int32_t> x, y;
+  UninitializedVector<float> depth, inv_w;
+  std::vector<float> varyings;
+  void push(const SnappedVertex& s) {
+    x.push_back(s.x), y.push_back(s.y), depth.push_back(s.depth), inv_w.push_back(s.inv_w);
+  }
+  void resize(std::size_t n) { x.resize(n), y.resize(n), depth.resize(n), inv_w.resize(n); }
+  SetupVertices view(int num_varyings, const float* vary) const {
+    return {x.data(), y.data(), depth.data(), inv_w.data(), vary, num_varyings};
+  }
+};
+
+// Frame::prepare()'s per-draw working arrays, kept between draws and frames for their capacity.
+struct PrepareScratch {
+  ScreenVertices screen, clipped;
+  UninitializedVector<unsigned> outcode;  // per vertex
+  std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
+  std::vector<uint8_t> keep_slot;  // by slot - first slot of the draw
+};
+
 struct Frame::State {
   FrameDesc desc;
   Viewport viewport;  // the sample grid: width*ssaa x height*ssaa
@@ -33,6 +55,7 @@ struct Frame::State {
   UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot (kept slots)
   std::vector<std::vector<uint32_t>> bins;  // per tile (row-major): slots in submission order
   FrameStats stats;
+  PrepareScratch scratch;
 };
 
 // Per-thread tile buffers; sized so that one tile's state stays in L2.
