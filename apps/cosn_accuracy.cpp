@@ -10,13 +10,18 @@
 
 namespace specula::cli::cosn_cli {
 
-void run_accuracy(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
-                  const std::string& csv) {
-  ScopedFlushDenormals ieee(false);
+std::vector<float> accuracy_inputs() {
   std::vector<float> xs;
   constexpr int kUniform = 1 << 20;
   for (int i = 0; i <= kUniform; ++i) xs.push_back(static_cast<float>(i) / kUniform);
   for (float x = 0.99f; x < 1.0f; x = std::nextafter(x, 2.0f)) xs.push_back(x);
+  return xs;
+}
+
+void run_accuracy(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
+                  const std::string& csv) {
+  ScopedFlushDenormals ieee(false);
+  std::vector<float> xs = accuracy_inputs();
   const std::size_t count = xs.size();
   while (xs.size() % 8) xs.push_back(1.0f);  // padding, not counted
 

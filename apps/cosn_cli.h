@@ -24,14 +24,14 @@ std::vector<double> default_exponents();
 // partial file is ever left; Failure naming the path on any error.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
-// Checks up front that `path` can be created (its folder exists and is writable), so a long
-// computation does not end in an unwritable-path error.
-void require_writable_file(const std::filesystem::path& path);
 // Creates `dir` if needed and checks it is a writable folder.
 void require_writable_dir(const std::filesystem::path& dir);
 
 // printf-style formatting into a std::string.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
+// The x of the accuracy table: 2^20 + 1 uniform points in [0, 1], then every float in [0.99, 1).
+std::vector<float> accuracy_inputs();
 
 void run_accuracy(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
                   const std::string& csv);

@@ -13,6 +13,7 @@
 
 #include "apps/command.h"
 #include "apps/cosn_cli.h"
+#include "apps/output_path.h"
 
 namespace specula::cli::cosn_cli {
 
@@ -79,18 +80,6 @@ std::vector<const cosn::Method*> parse_methods(const std::string& list) {
   return methods;
 }
 
-void require_writable_file(const std::filesystem::path& path) {
-  if (path.empty()) throw Failure("output path is empty");
-  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw Failure("cannot write '" + path.string() + "': folder '" + dir.string() + "' does not exist");
-  if (std::filesystem::is_directory(path, ec))
-    throw Failure("cannot write '" + path.string() + "': it is a folder");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw Failure("cannot write '" + path.string() + "': folder '" + dir.string() + "' is not writable");
-}
-
 void require_writable_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   if (dir.empty()) throw Failure("--out: empty folder name");
@@ -103,7 +92,7 @@ void require_writable_dir(const std::filesystem::path& dir) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  require_writable_file(path);
+  check_output_path(path);
   std::filesystem::path tmp = path;
   tmp += ".tmp" + std::to_string(::getpid());
   {
@@ -150,7 +139,7 @@ void setup_cosn(CLI::App& app) {
   acc->callback([] {
     const auto methods = cosn_cli::parse_methods(accuracy.methods);
     const auto ns = acc_n->count() == 0 ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(accuracy.n);
-    if (!accuracy.csv.empty()) cosn_cli::require_writable_file(accuracy.csv);
+    if (!accuracy.csv.empty()) check_output_path(accuracy.csv);
     cosn_cli::run_accuracy(methods, ns, accuracy.csv);
   });
 
@@ -166,7 +155,7 @@ void setup_cosn(CLI::App& app) {
   ben->callback([] {
     const auto methods = cosn_cli::parse_methods(bench.methods);
     const auto ns = bench_n->count() == 0 ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(bench.n);
-    if (!bench.csv.empty()) cosn_cli::require_writable_file(bench.csv);
+    if (!bench.csv.empty()) check_output_path(bench.csv);
     cosn_cli::run_bench(methods, ns, bench.min_time, bench.csv);
   });
 
@@ -178,7 +167,7 @@ void setup_cosn(CLI::App& app) {
   sta->add_option("--out", stability.out, "Write one heatmap PNG per method into DIR");
   sta->callback([] {
     const auto methods = cosn_cli::parse_methods(stability.methods);
-    if (!stability.csv.empty()) cosn_cli::require_writable_file(stability.csv);
+    if (!stability.csv.empty()) check_output_path(stability.csv);
     if (!stability.out.empty()) cosn_cli::require_writable_dir(stability.out);
     cosn_cli::run_stability(methods, stability.csv, stability.out);
   });

@@ -66,22 +66,6 @@ ImageFormat image_format_for(const std::filesystem::path& path) {
                 "': unsupported extension (use .png for 8-bit sRGB or .exr for linear float)");
 }
 
-void check_output_path(const std::filesystem::path& path) {
-  if (path.empty()) throw Failure("no output file given (-o FILE)");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw Failure("output file '" + path.string() + "' is a folder");
-  const std::filesystem::path folder = folder_of(path);
-  if (!std::filesystem::is_directory(folder, ec))
-    throw Failure("output file '" + path.string() + "': folder '" + folder.string() +
-                  "' does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw Failure("output file '" + path.string() + "': folder '" + folder.string() +
-                  "' is not writable");
-  if (std::filesystem::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
-    throw Failure("output file '" + path.string() + "' exists and is not writable");
-}
-
 void write_png_srgb8(const std::filesystem::path& path, int width, int height, const uint8_t* rgba) {
   // Three of the four channels: a pixel stride of 4 bytes skips alpha.
   write_atomically(path, width, height, 3, OIIO::TypeDesc::UINT8, rgba, 4);

@@ -15,10 +15,6 @@ enum class ImageFormat { png_srgb8, exr_linear_float };
 // file otherwise.
 ImageFormat image_format_for(const std::filesystem::path& path);
 
-// Throws Failure when `path` cannot be written: its folder is missing or not writable, or the
-// path is a folder. Called before rendering, so a bad -o fails fast.
-void check_output_path(const std::filesystem::path& path);
-
 // `rgba` is width x height pixels, 4 channels, rows top to bottom, tightly packed; alpha is not
 // written. Throws Failure on any I/O error (the destination is then untouched).
 void write_png_srgb8(const std::filesystem::path& path, int width, int height, const uint8_t* rgba);

@@ -10,6 +10,7 @@
 
 #include "apps/command.h"
 #include "apps/image_output.h"
+#include "apps/output_path.h"
 #include "apps/scene_argument.h"
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"

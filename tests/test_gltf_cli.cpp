@@ -1,37 +1,25 @@
 // glTF files through `specula render` from the outside: a malformed file exits 2 with a message
 // naming it, writes no image and leaves an existing one untouched; --info describes what was
 // loaded without rendering; --camera and --scene pick what the file offers.
+#include "tests/support/cli_fixture.h"
 #include "tests/support/paths.h"
-#include "tests/support/run_command.h"
 #include "tests/test_gltf_builder.h"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace specula {
 namespace {
 
 namespace fs = std::filesystem;
 using test::GltfBuilder;
-using test::TempDir;
 
-test::CommandResult render(const std::string& args) {
-  return test::run_command(test::shell_quote(test::cli_path()) + " render " + args);
-}
-std::string q(const fs::path& p) { return test::shell_quote(p.string()); }
+class GltfCli : public test::CliTest {
+ protected:
+  test::CommandResult render(const std::string& args) const { return specula("render " + args); }
+};
 
-std::string read_all(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-TEST(GltfCli, MalformedFilesExitTwoNamingTheFileAndWriteNoImage) {
-  if (test::cli_path().empty()) GTEST_SKIP() << "the specula CLI is not built";
-  TempDir dir;
+TEST_F(GltfCli, MalformedFilesExitTwoNamingTheFileAndWriteNoImage) {
   std::vector<fs::path> corpus;
   {
     GltfBuilder g = test::one_triangle();
@@ -60,13 +48,11 @@ TEST(GltfCli, MalformedFilesExitTwoNamingTheFileAndWriteNoImage) {
   const fs::path image = dir / "keep.png";
   test::write_text(image, "keep me");
   EXPECT_EQ(render(q(corpus[0]) + " --width 64 --height 48 -o " + q(image)).exit_code, 2);
-  EXPECT_EQ(read_all(image), "keep me");
+  EXPECT_EQ(test::read_file(image), "keep me");
 }
 
-TEST(GltfCli, InfoDescribesTheFileAndRendersNothing) {
-  if (test::cli_path().empty()) GTEST_SKIP() << "the specula CLI is not built";
+TEST_F(GltfCli, InfoDescribesTheFileAndRendersNothing) {
   SPECULA_REQUIRE_MODELS();
-  TempDir dir;
   const test::CommandResult r =
       render(q(test::model_path("Box/glTF/Box.gltf")) + " --info -o " + q(dir / "info.png"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -76,10 +62,8 @@ TEST(GltfCli, InfoDescribesTheFileAndRendersNothing) {
   EXPECT_FALSE(fs::exists(dir / "info.png"));
 }
 
-TEST(GltfCli, CameraAndSceneOptionsPickWhatTheFileOffers) {
-  if (test::cli_path().empty()) GTEST_SKIP() << "the specula CLI is not built";
+TEST_F(GltfCli, CameraAndSceneOptionsPickWhatTheFileOffers) {
   SPECULA_REQUIRE_MODELS();
-  TempDir dir;
   const std::string cameras = q(test::model_path("Cameras/glTF/Cameras.gltf"));
   const std::string scenes = q(test::model_path("MultipleScenes/glTF/MultipleScenes.gltf"));
   const std::string size = " --width 64 --height 48 -o ";

@@ -5,58 +5,33 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
-#include "tests/support/paths.h"
-#include "tests/support/run_command.h"
+#include "tests/support/cli_fixture.h"
 
 namespace specula {
 namespace {
 
 namespace fs = std::filesystem;
 
-class RenderCli : public ::testing::Test {
+class RenderCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    if (test::cli_path().empty()) GTEST_SKIP() << "the specula CLI is not built";
-    dir_ = fs::temp_directory_path() /
-           ("specula-render-cli-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  test::CommandResult render(const std::string& args) {
-    return test::run_command(test::shell_quote(test::cli_path()) + " render " + args);
-  }
-  std::string out(const std::string& name) const { return test::shell_quote((dir_ / name).string()); }
-  fs::path dir_;
+  test::CommandResult render(const std::string& args) const { return specula("render " + args); }
 };
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 TEST_F(RenderCli, SmallRenderWritesThePngAndReportsTheTimeSplit) {
   const auto r = render("sphere:1000:2 --width 64 --height 36 -o " + out("a.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(fs::is_regular_file(dir_ / "a.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "a.png"));
   EXPECT_NE(r.output.find("wrote"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("shading"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("raster"), std::string::npos) << r.output;
   // PNG signature.
-  EXPECT_EQ(read_file(dir_ / "a.png").substr(1, 3), "PNG");
+  EXPECT_EQ(test::read_file(dir / "a.png").substr(1, 3), "PNG");
 }
 
 TEST_F(RenderCli, BadSizesExitTwoAndWriteNothing) {
@@ -69,7 +44,7 @@ TEST_F(RenderCli, BadSizesExitTwoAndWriteNothing) {
   for (const auto& [args, word] : cases) {
     const auto r = render("sphere:100 " + args + " -o " + out("b.png"));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
-    EXPECT_FALSE(fs::exists(dir_ / "b.png")) << args;
+    EXPECT_FALSE(fs::exists(dir / "b.png")) << args;
     EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
   }
 }
@@ -91,34 +66,34 @@ TEST_F(RenderCli, UnknownOptionsAndValuesExitTwo) {
   for (const auto& [args, word] : cases) {
     const auto r = render(args + " --width 32 --height 18 -o " + out("c.png"));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
-    EXPECT_FALSE(fs::exists(dir_ / "c.png")) << args;
+    EXPECT_FALSE(fs::exists(dir / "c.png")) << args;
     EXPECT_NE(r.output.find(word), std::string::npos) << args << ": " << r.output;
   }
 }
 
 TEST_F(RenderCli, UnwritableOutputExitsTwoNamingTheFile) {
-  for (const std::string& target : {(dir_ / "missing-folder" / "x.png").string(), dir_.string(),
-                                   (dir_ / "x.jpg").string()}) {
+  for (const std::string& target : {(dir / "missing-folder" / "x.png").string(), dir.path.string(),
+                                   (dir / "x.jpg").string()}) {
     const auto r = render("sphere:100 --width 32 --height 18 -o " + test::shell_quote(target));
     EXPECT_EQ(r.exit_code, 2) << target << ": " << r.output;
     EXPECT_NE(r.output.find(target), std::string::npos) << r.output;
   }
-  EXPECT_FALSE(fs::exists(dir_ / "x.jpg"));
-  EXPECT_FALSE(fs::exists(dir_ / "missing-folder"));
+  EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "missing-folder"));
 }
 
 TEST_F(RenderCli, ExistingFileIsUntouchedOnError) {
-  const fs::path existing = dir_ / "keep.png";
+  const fs::path existing = dir / "keep.png";
   { std::ofstream(existing) << "precious"; }
   const auto r = render("sphere:100 --width 0 -o " + out("keep.png"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(read_file(existing), "precious");
+  EXPECT_EQ(test::read_file(existing), "precious");
   const auto r2 = render("sphere:0 -o " + out("keep.png"));
   EXPECT_EQ(r2.exit_code, 2);
-  EXPECT_EQ(read_file(existing), "precious");
+  EXPECT_EQ(test::read_file(existing), "precious");
   // No temporary files left behind.
   int files = 0;
-  for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+  for (const auto& e : fs::directory_iterator(dir.path)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
 }
 
