@@ -1,0 +1,133 @@
+// `specula cosn report`: bad input exits 2 naming the problem and leaves the report folder as it
+// was (not created when it did not exist); a small real run writes a report that opens offline
+// (every image it shows is in the folder, nothing is fetched from elsewhere), the CSVs it shows
+// with one row per measurement, and a generated text per method.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/support/cli_fixture.h"
+
+namespace specula::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CosnReportCli : public CliTest {
+ protected:
+  CommandResult report(const std::string& args) const { return specula("cosn report " + args); }
+};
+
+TEST_F(CosnReportCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
+  const fs::path out = dir / "report";
+  const std::string to = " --min-time 0.001 --out " + q(out);
+  // {arguments, what the message must name}
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--methods schlick,nope --n 8" + to, "unknown method 'nope'"},
+      {"--methods schlick --n ''" + to, "--n: empty list"},
+      {"--methods schlick --n 8,-1" + to, "'-1' is negative"},
+      {"--methods schlick --n 8,20000" + to, "'20000' is above 10000"},
+      {"--methods schlick --n 8,abc" + to, "'abc' is not a number"},
+      {"--methods schlick --n 8 --min-time 0 --out " + q(out), "min-time"},
+      {"--methods schlick --n 8", "--out"}};
+  for (const auto& [args, word] : cases) {
+    const CommandResult r = report(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(word), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  // An existing report folder is left exactly as it was.
+  fs::create_directories(out);
+  std::ofstream(out / "report.html") << "old report";
+  EXPECT_EQ(report("--methods nope --n 8" + to).exit_code, 2);
+  EXPECT_EQ(read_file(out / "report.html"), "old report");
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  // --out naming a file, or a folder that cannot be made.
+  const CommandResult file = report("--methods schlick --n 8 --min-time 0.001 --out " + q(out / "report.html"));
+  EXPECT_EQ(file.exit_code, 2) << file.output;
+  EXPECT_NE(file.output.find("not a folder"), std::string::npos) << file.output;
+  EXPECT_EQ(read_file(out / "report.html"), "old report");
+  const CommandResult unwritable = report("--methods schlick --n 8 --min-time 0.001 --out /proc/specula-nope");
+  EXPECT_EQ(unwritable.exit_code, 2) << unwritable.output;
+  EXPECT_NE(unwritable.output.find("/proc/specula-nope"), std::string::npos) << unwritable.output;
+}
+
+TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
+  const fs::path out = dir / "report";
+  const CommandResult r =
+      report("--methods schlick,exp2-poly-mid --n 8,1000 --min-time 0.001 --out " + q(out));
+  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  const std::string page = read_file(out / "report.html");
+  ASSERT_FALSE(page.empty());
+  // Opens offline: every image is a file in the folder, and nothing points elsewhere.
+  std::set<std::string> images;
+  const std::regex img(R"(<img src="([^"]+)\")");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), img); it != std::sregex_iterator(); ++it)
+    images.insert((*it)[1].str());
+  for (const std::string& src : images) {
+    EXPECT_EQ(src.find('/'), std::string::npos) << src;
+    EXPECT_TRUE(fs::is_regular_file(out / src)) << src;
+    EXPECT_GT(fs::file_size(out / src), 1000u) << src;
+  }
+  for (const char* chart : {"pareto_n8.png", "pareto_n1000.png", "cost_vs_n.png", "error_vs_n.png",
+                            "cosn-stability-schlick.png", "cosn-stability-exp2-poly-mid.png"})
+    EXPECT_EQ(images.count(chart), 1u) << chart;
+  for (const char* external : {"http:", "https:", "<script", "<link", "@import", "//"})
+    EXPECT_EQ(page.find(external), std::string::npos) << external;
+
+  // The CSVs: one row per measurement, with the columns the charts read.
+  const auto accuracy = read_csv(out / "accuracy.csv");
+  ASSERT_EQ(accuracy.size(), 2u * 2u);  // methods x n
+  for (const auto& row : accuracy) {
+    EXPECT_TRUE(row.count("max_abs_error") && row.count("certified_bound"));
+    EXPECT_LE(std::stod(row.at("max_abs_error")), std::stod(row.at("certified_bound"))) << row.at("method");
+  }
+  const auto bench = read_csv(out / "bench.csv");
+  EXPECT_EQ(bench.size(), 2u * 2u * 2u * 2u);  // methods x n x (lobe, uniform) x (IEEE, FTZ)
+  for (const auto& row : bench) EXPECT_GT(std::stod(row.at("ns_per_8")), 0.0);
+  const auto peers = read_csv(out / "pow_peers_accuracy.csv");
+  ASSERT_GE(peers.size(), 2u);  // at least the scalar powf loop, at both n
+  EXPECT_EQ(peers.size() % 2, 0u);
+  for (const auto& row : peers) {
+    if (row.at("peer") == "powf") {
+      EXPECT_LT(std::stod(row.at("max_abs_error")), 1e-6);  // an exact pow
+    }
+  }
+  const auto stability = read_csv(out / "stability_summary.csv");
+  ASSERT_EQ(stability.size(), 2u);
+  for (const auto& row : stability) {
+    EXPECT_EQ(row.at("cells"), "65536");
+    if (row.at("method") == "schlick") {
+      EXPECT_GT(std::stoi(row.at("cells_over_1_255")), 0);  // shape only
+    }
+  }
+  EXPECT_EQ(read_csv(out / "methods.csv").size(), 2u);
+
+  // A generated text per method, with the facts it is computed from.
+  for (const char* method : {"schlick", "exp2-poly-mid"}) {
+    const size_t at = page.find(std::string("id=\"method-") + method + "\"");
+    ASSERT_NE(at, std::string::npos) << method;
+    const std::string text = page.substr(at, page.find("</div></div>", at) - at);
+    for (const char* fact : {"Largest measured error", "Cost, ns per eight lanes", "Pareto front", "Stability grid"})
+      EXPECT_NE(text.find(fact), std::string::npos) << method << ": " << fact << "\n" << text;
+  }
+  // Schlick's form is shape-only (error 0.17 at n = 8); exp2-poly-mid stays within 1/1023.
+  EXPECT_NE(page.find("<b>Exceeds 1/255</b> for n in [8, 1000]"), std::string::npos);
+  EXPECT_NE(page.find("Max abs error &le; 1/1023 for n in [8, 1000]"), std::string::npos);
+
+  // Nothing but the report: no staging folder, no temporary grid.
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+}  // namespace
+}  // namespace specula::test
