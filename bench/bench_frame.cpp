@@ -8,11 +8,12 @@
 // pow the renderer can use) or "auto" (the fastest method per material within 1 8-bit level;
 // the label names it).
 //   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
-//                 4 lights, n = 32, blinn, exact and auto
+//                 4 lights, n = 32, blinn, exact and auto; and redraw/ of default and large
+//                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float and auto
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
-//                 {phong, blinn} x {exact, pow-float, auto}  (480 frames: filter with
-//                 --benchmark_filter)
+//                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
+//                 benchmarks: filter with --benchmark_filter)
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -59,8 +60,7 @@ struct Config {
   std::string cosn;
 };
 
-void run_frame(benchmark::State& state, Config c) {
-  const Scene& scene = cached_scene(c.scene, c.lights);
+RenderOptions options_of(const Config& c) {
   RenderOptions o;
   o.width = c.width;
   o.height = c.height;
@@ -70,6 +70,17 @@ void run_frame(benchmark::State& state, Config c) {
   o.overrides.model = c.model;
   o.overrides.has_shininess = true;
   o.overrides.shininess = c.n;
+  return o;
+}
+
+// frame/...: whole frames (render_scene: setup + raster + shading + resolve) when `redraw` is
+// false; redraw/...: the scene prepared once (PreparedScene), each iteration draws it again
+// (raster + shading + resolve only) — the low-noise way to time the shading stage.
+void run_frame(benchmark::State& state, Config c, bool redraw) {
+  const Scene& scene = cached_scene(c.scene, c.lights);
+  const RenderOptions o = options_of(c);
+  std::unique_ptr<PreparedScene> prepared;
+  if (redraw) prepared = std::make_unique<PreparedScene>(scene, o);
   std::vector<uint8_t> pixels(static_cast<size_t>(c.width) * c.height * 4);
   raster::Target target;
   target.pixels = pixels.data();
@@ -77,7 +88,7 @@ void run_frame(benchmark::State& state, Config c) {
   double setup = 0, raster_s = 0, shade = 0, resolve = 0;
   RenderResult last;
   for (auto _ : state) {
-    last = render_scene(scene, o, target);
+    last = redraw ? prepared->render(target) : render_scene(scene, o, target);
     setup += last.vertex_seconds + last.stats.setup_seconds;
     raster_s += last.stats.raster_seconds;
     shade += last.stats.shade_seconds;
@@ -97,12 +108,12 @@ void run_frame(benchmark::State& state, Config c) {
   state.SetLabel("cosn=" + methods);
 }
 
-void add(const Config& c) {
-  const std::string name = "frame/" + c.scene + "/" + std::to_string(c.width) + "x" +
+void add(const Config& c, bool redraw = false) {
+  const std::string name = std::string(redraw ? "redraw/" : "frame/") + c.scene + "/" + std::to_string(c.width) + "x" +
                            std::to_string(c.height) + "/lights:" + std::to_string(c.lights) +
                            "/n:" + std::to_string(static_cast<int>(c.n)) + "/" +
                            (c.model == ShadingModel::phong ? "phong" : "blinn") + "/" + c.cosn;
-  benchmark::RegisterBenchmark(name.c_str(), run_frame, c)
+  benchmark::RegisterBenchmark(name.c_str(), run_frame, c, redraw)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->MinTime(0.2);
@@ -127,12 +138,18 @@ int main(int argc, char** argv) {
           for (float n : {32.0f, 1000.0f})
             for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
               for (const char* cosn : {"exact", "pow-float", "auto"})
-                add({scene, w, h, lights, n, model, cosn});
+                for (bool redraw : {false, true}) add({scene, w, h, lights, n, model, cosn}, redraw);
   } else {
     for (const char* scene : {"sphere:1000", "sphere:100000", "sphere:1000000", "default"})
       for (auto [w, h] : sizes)
         for (const char* cosn : {"exact", "auto"})
           add({scene, w, h, 4, 32.0f, ShadingModel::blinn, cosn});
+    // The auto-vs-exact comparison of the shading stage (issue 5): scene drawn again each time.
+    for (const char* scene : {"default", "large"})
+      for (int lights : {1, 4})
+        for (float n : {32.0f, 1000.0f})
+          for (const char* cosn : {"pow-float", "auto"})
+            add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

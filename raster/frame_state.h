@@ -43,6 +43,7 @@ struct TileWorker::State {
   alignas(64) float color[3][kTileSamples + 8];  // linear RGB of covered samples (shading pass)
   std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
   std::vector<uint32_t> group_count;           // counting sort of samples by draw
+  std::vector<uint32_t> group_fill;            // its write positions
   PixelBatch batch;
   FrameStats stats;
 };

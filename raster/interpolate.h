@@ -11,49 +11,56 @@
 
 namespace specula::raster {
 
-// Plane values for eight lanes: gathered per lane, or broadcast when every lane has the same
-// triangle (big triangles; same values either way, so the results are identical).
-struct PlaneFetch {
-  const float* planes;
-  I8 base;              // slot * stride per lane
-  const float* shared;  // non-null: all lanes read this triangle's planes
-  F8 operator()(int at) const {
-    return shared != nullptr ? F8(shared[at]) : gather(planes, base + I8(at));
+// Plane floats of eight lanes' triangles, one F8 per float of a plane record (stride floats):
+// broadcast when every lane has the same triangle (big triangles), else each lane's record read
+// with plain loads and transposed eight floats at a time — a gather per float costs about four
+// times as much. Same values either way, so the results are identical.
+inline void fetch_planes(const float* planes, int stride, I8 slot, F8* out /* round_up(stride, 8) */) {
+  alignas(32) int32_t slots[8];
+  slot.store(slots);
+  if (all(slot == I8(slots[0]))) {
+    const float* record = planes + static_cast<std::size_t>(slots[0]) * stride;
+    for (int i = 0; i < stride; ++i) out[i] = F8(record[i]);
+    return;
   }
-};
+  for (int first = 0; first < stride; first += 8) {
+    F8* block = out + first;
+    const int count = stride - first;
+    for (int k = 0; k < 8; ++k) {
+      const float* p = planes + static_cast<std::size_t>(slots[k]) * stride + first;
+      // The last block of a record is partial: masked, so the read stays inside the record.
+      block[k] = count >= 8 ? F8::loadu(p) : load_masked(p, M8::first(count));
+    }
+    transpose8(block);
+  }
+}
 
 // planes: the frame's plane array; slot: triangle per lane (valid in every lane); x, y: samples.
 inline void interpolate(const float* planes, int num_varyings, bool derivatives, float ssaa,
                         I8 slot, I8 x, I8 y, PixelBatch& batch) {
   const int stride = plane_stride(num_varyings);
-  const int32_t slot0 = slot[0];
-  const PlaneFetch fetch{planes, slot * I8(stride),
-                         all(slot == I8(slot0)) ? planes + static_cast<std::size_t>(slot0) * stride : nullptr};
-  const F8 dx = (to_float(x) + F8(0.5f)) - fetch(kPlaneX0);
-  const F8 dy = (to_float(y) + F8(0.5f)) - fetch(kPlaneY0);
-  auto eval = [&](int at) { return fma(fetch(at + 1), dx, fma(fetch(at + 2), dy, fetch(at))); };
+  F8 plane[(plane_stride(kMaxVaryings) + 7) / 8 * 8];
+  fetch_planes(planes, stride, slot, plane);
+  const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
+  const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
+  auto eval = [&](int at) { return fma(plane[at + 1], dx, fma(plane[at + 2], dy, plane[at])); };
   batch.x = x;
   batch.y = y;
-  batch.front_facing = fetch(kPlaneFront) > F8(0.5f);
+  batch.front_facing = plane[kPlaneFront] > F8(0.5f);
   batch.depth = eval(kPlaneDepth);
   batch.num_varyings = num_varyings;
   if (num_varyings == 0) return;
   const F8 inv_w = eval(kPlaneInvW);
   const F8 w = F8(1.0f) / inv_w;  // exact division: no rcp estimate on a pixel path
-  F8 qx(0.0f), qy(0.0f);
-  if (derivatives) {
-    qx = fetch(kPlaneInvW + 1);
-    qy = fetch(kPlaneInvW + 2);
-  }
+  const F8 qx = plane[kPlaneInvW + 1], qy = plane[kPlaneInvW + 2];
   const F8 per_pixel = w * F8(ssaa);
   for (int j = 0; j < num_varyings; ++j) {
     const int at = kPlaneVaryings + 3 * j;
-    const F8 fx = fetch(at + 1), fy = fetch(at + 2);
-    const F8 a = fma(fx, dx, fma(fy, dy, fetch(at))) * w;
+    const F8 a = eval(at) * w;
     batch.varying[j] = a;
     if (derivatives) {
-      batch.ddx[j] = fnma(a, qx, fx) * per_pixel;
-      batch.ddy[j] = fnma(a, qy, fy) * per_pixel;
+      batch.ddx[j] = fnma(a, qx, plane[at + 1]) * per_pixel;
+      batch.ddy[j] = fnma(a, qy, plane[at + 2]) * per_pixel;
     }
   }
 }

@@ -283,15 +283,18 @@ std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const Render
   return choose_methods(scene, options, prepare_lights(scene, options)).choices;
 }
 
-RenderResult render_scene(const Scene& scene, const RenderOptions& options,
-                          const raster::Target& target) {
+struct PreparedScene::State {
+  SceneShader shader;
+  raster::Frame frame;
+  RenderResult prepared;  // setup counters and times, the material choices
+  int threads = 1;
+  explicit State(const raster::FrameDesc& desc) : frame(desc) {}
+};
+
+PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
   const Clock::time_point start = Clock::now();
   validate_render_options(scene, options);
-  RenderResult result;
-  result.width = options.width;
-  result.height = options.height;
-
-  // Render threads (this one included) run FTZ+DAZ (DESIGN.md floating-point mode).
+  // Setup runs FTZ+DAZ like the render threads (DESIGN.md floating-point mode).
   ScopedFlushDenormals ftz;
   const FrameCamera camera = frame_camera(scene, options);
 
@@ -300,7 +303,6 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options,
   shader.viewer = camera.viewer;
   shader.has_colors = scene_has_vertex_colors(scene);
   const ChosenMethods chosen = choose_methods(scene, options, shader.lights);
-  result.materials = chosen.choices;
   const glm::vec3 ambient = scene.ambient;
   for (size_t m = 0; m < scene.materials.size(); ++m)
     shader.materials.push_back(
@@ -313,7 +315,14 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options,
   desc.num_varyings = shader.has_colors ? kColor + 4 : kColor;
   desc.far_plane = camera.far_plane;
   desc.background = options.background;
-  raster::Frame frame(desc);
+  state_ = std::make_unique<State>(desc);
+  State& st = *state_;
+  st.shader = std::move(shader);
+  st.threads = options.threads;
+  RenderResult& result = st.prepared;
+  result.width = options.width;
+  result.height = options.height;
+  result.materials = chosen.choices;
 
   const Clock::time_point vertex_start = Clock::now();
   std::vector<InstanceVertices> vertices(scene.instances.size());
@@ -340,37 +349,59 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options,
     draw.indices = mesh.indices;
     draw.cull = mat.double_sided ? raster::CullMode::none : raster::CullMode::back;
     draw.front_ccw = glm::determinant(glm::mat3(inst.world)) >= 0.0f;
-    draw.draw_id = static_cast<uint32_t>(shader.draws.size());
+    draw.draw_id = static_cast<uint32_t>(st.shader.draws.size());
     draw.needs_discard = d.discard_by_alpha;
-    shader.draws.push_back(d);
-    frame.add_draw(draw);
+    st.shader.draws.push_back(d);
+    st.frame.add_draw(draw);
   }
   result.vertex_seconds = seconds_since(vertex_start);
-  frame.prepare();
-  vertices.clear();
-
-  const int tiles = frame.num_tiles();
-  const int threads = std::min(options.threads, std::max(tiles, 1));
-  if (threads <= 1) {
-    frame.render(shader, target);
-  } else {
-    // Tiles are independent (per-tile state only), so the bytes do not depend on which thread
-    // takes which tile.
-    std::atomic<int> next{0};
-    std::vector<raster::TileWorker> workers(threads);
-    const auto run = [&](raster::TileWorker& worker) {
-      ScopedFlushDenormals thread_ftz;
-      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
-        frame.render_tiles(shader, target, t, t + 1, worker);
-    };
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(run, std::ref(workers[i]));
-    run(workers[0]);
-    for (std::thread& t : pool) t.join();
-    for (const raster::TileWorker& w : workers) frame.merge_stats(w.stats());
-  }
-  result.stats = frame.stats();
+  st.frame.prepare();
+  result.stats = st.frame.stats();
   result.wall_seconds = seconds_since(start);
+}
+
+PreparedScene::~PreparedScene() = default;
+PreparedScene::PreparedScene(PreparedScene&&) noexcept = default;
+PreparedScene& PreparedScene::operator=(PreparedScene&&) noexcept = default;
+
+const std::vector<MaterialChoice>& PreparedScene::materials() const { return state_->prepared.materials; }
+const RenderResult& PreparedScene::prepared() const { return state_->prepared; }
+
+RenderResult PreparedScene::render(const raster::Target& target) const {
+  const Clock::time_point start = Clock::now();
+  const State& st = *state_;
+  // Render threads (this one included) run FTZ+DAZ (DESIGN.md floating-point mode).
+  ScopedFlushDenormals ftz;
+  const int tiles = st.frame.num_tiles();
+  const int threads = std::min(st.threads, std::max(tiles, 1));
+  // Tiles are independent (per-tile state only), so the bytes do not depend on which thread
+  // takes which tile.
+  std::atomic<int> next{0};
+  std::vector<raster::TileWorker> workers(threads);
+  const auto run = [&](raster::TileWorker& worker) {
+    ScopedFlushDenormals thread_ftz;
+    for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
+      st.frame.render_tiles(st.shader, target, t, t + 1, worker);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(run, std::ref(workers[i]));
+  run(workers[0]);
+  for (std::thread& t : pool) t.join();
+  RenderResult result = st.prepared;
+  result.stats.setup_seconds = 0;
+  result.vertex_seconds = 0;
+  for (const raster::TileWorker& w : workers) result.stats += w.stats();
+  result.wall_seconds = seconds_since(start);
+  return result;
+}
+
+RenderResult render_scene(const Scene& scene, const RenderOptions& options,
+                          const raster::Target& target) {
+  const PreparedScene prepared(scene, options);
+  RenderResult result = prepared.render(target);
+  result.stats.setup_seconds = prepared.prepared().stats.setup_seconds;
+  result.vertex_seconds = prepared.prepared().vertex_seconds;
+  result.wall_seconds += prepared.prepared().wall_seconds;
   return result;
 }
 

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,30 @@ void validate_render_options(const RenderOptions& options);
 
 // The method chosen for each material (what render_scene will use), without rendering.
 std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const RenderOptions& options);
+
+// A scene prepared for drawing at one size and set of options: cameras, lights, cos^n methods
+// per material, clip-space vertices, triangle setup and binning (stage 1). render() draws it
+// (stages 2-4: rasterization, shading, resolve) and may be called again, e.g. to time those
+// stages without setup or to redraw into another target. Keeps no reference to the Scene.
+// Throws std::invalid_argument on bad options; nothing is drawn then.
+class PreparedScene {
+ public:
+  PreparedScene(const Scene& scene, const RenderOptions& options);
+  ~PreparedScene();
+  PreparedScene(PreparedScene&&) noexcept;
+  PreparedScene& operator=(PreparedScene&&) noexcept;
+
+  // Draws every tile into `target` (options.width x options.height pixels of target.format,
+  // owned by the caller). Stats and times of this draw only (setup_seconds 0). Not to be
+  // called concurrently on one PreparedScene.
+  RenderResult render(const raster::Target& target) const;
+  const std::vector<MaterialChoice>& materials() const;
+  const RenderResult& prepared() const;  // setup counters and times, materials
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Renders `scene` into `target` (options.width x options.height pixels of target.format, owned by
 // the caller). Throws std::invalid_argument on bad options; nothing is written then.

@@ -21,7 +21,7 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
 
   // Visible samples, row-major within each draw.
   std::vector<int32_t>& visible = w.visible;
-  visible.resize(kTileSamples + 8);
+  visible.resize(2 * (kTileSamples + 8));  // lower half: samples; upper: sort scratch
   int num_visible = 0;
   for (int i = 0; i < kTileSamples; i += 8) {
     unsigned bits = (I8::load(&w.slot[i]) != I8(kNoTriangle)).bits();
@@ -37,11 +37,13 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     group_start.assign(num_groups + 1, 0);
     for (int i = 0; i < num_visible; ++i) ++group_start[frame.slot_draw[w.slot[visible[i]]] - draw_first + 1];
     for (uint32_t g = 0; g < num_groups; ++g) group_start[g + 1] += group_start[g];
-    std::vector<int32_t> sorted(static_cast<std::size_t>(num_visible) + 8);
-    std::vector<uint32_t> fill(group_start.begin(), group_start.end() - 1);
+    // Sorted into the upper half of `visible`, then copied down.
+    int32_t* sorted = visible.data() + kTileSamples + 8;
+    std::vector<uint32_t>& fill = w.group_fill;
+    fill.assign(group_start.begin(), group_start.end() - 1);
     for (int i = 0; i < num_visible; ++i)
       sorted[fill[frame.slot_draw[w.slot[visible[i]]] - draw_first]++] = visible[i];
-    std::copy(sorted.begin(), sorted.begin() + num_visible, visible.begin());
+    std::copy(sorted, sorted + num_visible, visible.begin());
   } else {
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
@@ -50,15 +52,15 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   const float ssaa = static_cast<float>(frame.desc.ssaa);
   PixelBatch& batch = w.batch;
   alignas(32) float rgb_lanes[3][8];
-  alignas(32) int32_t index_lanes[8];
   for (uint32_t g = 0; g + 1 < group_start.size(); ++g) {
     const int begin = static_cast<int>(group_start[g]), end = static_cast<int>(group_start[g + 1]);
     if (begin == end) continue;
     batch.draw = frame.draws[draw_first + g].draw_id;
     for (int i = begin; i < end; i += 8) {
       const int n = std::min(8, end - i);
-      for (int k = 0; k < 8; ++k) index_lanes[k] = visible[i + (k < n ? k : 0)];
-      const I8 sample = I8::load(index_lanes);
+      const int32_t* index_lanes = &visible[i];
+      // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
+      const I8 sample = select(M8::first(n), I8::loadu(index_lanes), I8(index_lanes[0]));
       const I8 slot = gather(w.slot, sample);
       const I8 x = (sample & I8(kTileSize - 1)) + I8(tx0);
       static_assert(kTileSize == 64, "sample index = 64 * row + column");

@@ -175,6 +175,29 @@ inline F8 gather_masked(const float* base, I8 idx, M8 m, F8 otherwise) {
   return _mm256_mask_i32gather_ps(otherwise.v, base, idx.v, m.v, 4);
 }
 
+// Transposes eight rows of eight lanes in place: afterwards m[i][j] is what m[j][i] was. Turns
+// eight per-lane records (one load each) into eight lanes per field, where gathers would
+// otherwise fetch one field at a time.
+inline void transpose8(F8 m[8]) {
+  __m256 t[8], u[8];
+  for (int i = 0; i < 8; i += 2) {
+    t[i] = _mm256_unpacklo_ps(m[i].v, m[i + 1].v);      // a0 b0 a1 b1 | a4 b4 a5 b5
+    t[i + 1] = _mm256_unpackhi_ps(m[i].v, m[i + 1].v);  // a2 b2 a3 b3 | a6 b6 a7 b7
+  }
+  for (int i = 0; i < 8; i += 4) {
+    for (int j = 0; j < 2; ++j) {
+      u[i + j] = _mm256_shuffle_ps(t[i + j], t[i + j + 2], _MM_SHUFFLE(1, 0, 1, 0));
+      u[i + j + 2] = _mm256_shuffle_ps(t[i + j], t[i + j + 2], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+  }
+  // u[0]: col 0|4 of rows 0-3, u[2]: col 1|5, u[1]: col 2|6, u[3]: col 3|7; u[4..7] rows 4-7.
+  const int col_of[4] = {0, 2, 1, 3};
+  for (int c = 0; c < 4; ++c) {
+    m[c].v = _mm256_permute2f128_ps(u[col_of[c]], u[col_of[c] + 4], 0x20);
+    m[c + 4].v = _mm256_permute2f128_ps(u[col_of[c]], u[col_of[c] + 4], 0x31);
+  }
+}
+
 // ---- horizontal ----
 inline float reduce_add(F8 a) {  // fixed order: ((0+4)+(2+6)) + ((1+5)+(3+7))
   __m128 s = _mm_add_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));

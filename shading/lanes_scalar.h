@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #if defined(__SSE__) || defined(_M_X64)
 #include <xmmintrin.h>  // MXCSR only, for ScopedFlushDenormals
@@ -201,6 +202,12 @@ inline F8 gather_masked(const float* base, I8 idx, M8 m, F8 otherwise) {
   F8 r;
   for (int i = 0; i < 8; ++i) r.v[i] = m.v[i] ? base[idx.v[i]] : otherwise.v[i];
   return r;
+}
+
+// Transposes eight rows of eight lanes in place: afterwards m[i][j] is what m[j][i] was.
+inline void transpose8(F8 m[8]) {
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j) std::swap(m[i].v[j], m[j].v[i]);
 }
 
 // ---- horizontal (same association order as the AVX2 version) ----

@@ -225,6 +225,18 @@ TEST(Lanes, GatherReadsIndexedElements) {
   EXPECT_EQ(gather_masked(itable.data(), wild, M8::first(4), I8(-5))[6], -5);
 }
 
+TEST(Lanes, Transpose8SwapsRowsAndColumns) {
+  F8 m[8];
+  float rows[8][8];
+  for (int r = 0; r < 8; ++r) {
+    for (int c = 0; c < 8; ++c) rows[r][c] = static_cast<float>(10 * r + c);
+    m[r] = F8::loadu(rows[r]);
+  }
+  transpose8(m);
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 8; ++c) EXPECT_EQ(m[r][c], rows[c][r]) << "row " << r << " column " << c;
+}
+
 TEST(Lanes, ReductionsUseFixedOrder) {
   const float v[8] = {1e8f, 1.0f, -1e8f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
   const float want = ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
