@@ -1,12 +1,14 @@
 // pow-float: x^n to float precision in the lanes, evaluated in double lanes (D8).
 //
 // Formula: m, e from the float bits (x = m 2^e, m in [sqrt(1/2), sqrt(2))); s = (m-1)/(m+1),
-// ln m = 2 atanh s = 2 (s + s^3/3 + ... + s^15/15) (|s| <= 0.1716, truncation < 1e-14 relative);
-// t = n (e + ln m / ln 2) in double; 2^t = 2^i * exp(f ln 2), f in [-1/2, 1/2), Taylor to
-// degree 12 (< 1e-14 relative); rounded to float once, then scaled by 2^i exactly.
+// ln m = 2 atanh s = 2 (s + s^3/3 + ... + s^13/13) (|s| <= 0.1716, truncation < 2e-12
+// relative); t = n (e + ln m / ln 2) in double; 2^t = 2^i * exp(f ln 2), f in [-1/2, 1/2),
+// Taylor to degree 10 (< 3e-13 relative); both polynomials by Estrin's scheme (short dependency
+// chains); rounded to float once, then scaled by 2^i exactly. The log's relative error e_l
+// becomes an absolute error <= 2^t ln2 |t| e_l <= 0.37 e_l of the result.
 // Source: the classic atanh series for log (e.g. Abramowitz & Stegun 4.1.28, 1964) and the
 // reduction of glibc powf (Szabolcs Nagy, 2017: evaluate in double, round once).
-// Cost: ~40 double-lane ops incl. one division (~26 ns per eight lanes, README).
+// Cost: ~35 double-lane ops incl. one division (~22 ns per eight lanes, README).
 // Error: one float rounding of a value in [0.7, 1.42] (<= 2^-24 relative) plus < 1e-11 from the
 // double evaluation, or the flush below 2^-24. Certified bound 2^-24 + 1e-11; measured max abs
 // error 6.0e-8 for every n (specula cosn accuracy). Valid for every x and n in [0, 10000].
@@ -34,9 +36,11 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
 
   const D8 md(m), one(1.0);
   const D8 s = (md - one) / (md + one);
-  const D8 s2 = s * s;
-  D8 series(1.0 / 15.0);
-  for (int j = 13; j >= 1; j -= 2) series = fma(series, s2, D8(1.0 / j));
+  // ln m / 2 = s (1 + s2/3 + s4/5 + ... + s12/13), Estrin's scheme (short dependency chains).
+  const D8 s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+  const D8 a01 = fma(s2, D8(1.0 / 3), one), a23 = fma(s2, D8(1.0 / 7), D8(1.0 / 5));
+  const D8 a45 = fma(s2, D8(1.0 / 11), D8(1.0 / 9));
+  const D8 series = fma(s8, fma(s4, D8(1.0 / 13), a45), fma(s4, a23, a01));
   const double two_over_ln2 = 2.0 / std::log(2.0);
   const D8 log2x = fma(s * series, D8(two_over_ln2), D8(e));
   D8 t = D8(detail::get_double(p, 0)) * log2x;
@@ -44,12 +48,17 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
 
   const D8 i = floor(t + D8(0.5));
   const D8 g = (t - i) * D8(std::log(2.0));  // |g| <= ln(2)/2
-  D8 ex(1.0 / 479001600.0);                  // 1/12!
-  double factorial = 479001600.0;
-  for (int j = 11; j >= 0; --j) {
-    factorial /= (j + 1);
-    ex = fma(ex, g, D8(1.0 / factorial));
-  }
+  // e^g = sum g^j / j!, j <= 10, Estrin's scheme.
+  const D8 g2 = g * g, g4 = g2 * g2, g8 = g4 * g4;
+  auto c = [](int j) {
+    double f = 1.0;
+    for (int k = 2; k <= j; ++k) f *= k;
+    return D8(1.0 / f);
+  };
+  const D8 b01 = fma(g, c(1), c(0)), b23 = fma(g, c(3), c(2)), b45 = fma(g, c(5), c(4));
+  const D8 b67 = fma(g, c(7), c(6)), b89 = fma(g, c(9), c(8));
+  const D8 b03 = fma(g2, b23, b01), b47 = fma(g2, b67, b45), b8a = fma(g2, c(10), b89);
+  const D8 ex = fma(g8, b8a, fma(g4, b47, b03));
   const F8 y = to_float(ex);
   return detail::apply_contract(x, as_float(as_int(y) + (to_int(i) << 23)));
 }
@@ -57,7 +66,7 @@ F8 eval_pow_float(const Prepared& p, F8 x) {
 }  // namespace
 
 const Method kPowFloat{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
-                       "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 26.0,
+                       "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 22.0,
                        prepare_pow_float, eval_pow_float};
 
 }  // namespace specula::cosn
