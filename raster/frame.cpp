@@ -76,7 +76,6 @@ void Frame::reset() {
   State& s = *state_;
   s.pending.clear();
   s.draws.clear();
-  s.triangles.clear();
   s.slot_draw.clear();
   s.planes.clear();
   for (auto& bin : s.bins) bin.clear();
@@ -112,9 +111,8 @@ void Frame::prepare() {
   // Room for every triangle up front (only clipping can add more): growing per draw copied the
   // arrays and faulted in fresh pages again and again (1M-triangle scenes, 50 draws).
   {
-    std::size_t total = s.triangles.size();
+    std::size_t total = s.slot_draw.size();
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
-    s.triangles.reserve(total);
     s.slot_draw.reserve(total);
     s.planes.reserve(total * static_cast<std::size_t>(stride));
   }
@@ -143,8 +141,9 @@ void Frame::prepare() {
     batch_index.clear(), batch_slot.clear(), clip_index.clear(), clip_slot.clear();
     clipped.resize(0);
     clipped.varyings.clear();
-    const uint32_t first_slot = static_cast<uint32_t>(s.triangles.size());
-    uint32_t next_slot = first_slot;
+    // Slots of this draw: first_slot + the slot numbers below, which count from 0.
+    const uint32_t first_slot = static_cast<uint32_t>(s.slot_draw.size());
+    uint32_t next_slot = 0;
     for (std::size_t t = 0; t < num_triangles; ++t) {
       const uint32_t* idx = &draw.indices[3 * t];
       if (idx[0] >= num_vertices || idx[1] >= num_vertices || idx[2] >= num_vertices) {
@@ -190,36 +189,38 @@ void Frame::prepare() {
     }
 
     // Setup, eight at a time.
-    s.triangles.resize(next_slot);
-    s.slot_draw.resize(next_slot, draw_index);
-    s.planes.resize(static_cast<std::size_t>(next_slot) * stride);
+    scratch.triangles.resize(next_slot);
+    s.slot_draw.resize(first_slot + next_slot, draw_index);
+    s.planes.resize(static_cast<std::size_t>(first_slot + next_slot) * stride);
+    float* const draw_planes = s.planes.data() + static_cast<std::size_t>(first_slot) * stride;
     const SetupDraw setup{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard};
-    keep_slot.assign(next_slot - first_slot, 0);  // by slot - first_slot
+    keep_slot.assign(next_slot, 0);
     auto run = [&](const SetupVertices& vertices, const std::vector<uint32_t>& index,
                    const std::vector<uint32_t>& slot) {
       for (std::size_t i = 0; i < slot.size(); i += 8) {
         const int count = static_cast<int>(std::min<std::size_t>(8, slot.size() - i));
         const unsigned bits = setup_triangles(vertices, &index[3 * i], &slot[i], count, setup,
-                                              s.triangles.data(), s.planes.data());
-        for (int k = 0; k < count; ++k) keep_slot[slot[i + k] - first_slot] = (bits >> k) & 1u;
+                                              scratch.triangles.data(), draw_planes);
+        for (int k = 0; k < count; ++k) keep_slot[slot[i + k]] = (bits >> k) & 1u;
       }
     };
     run(screen.view(nv, draw.varyings.data()), batch_index, batch_slot);
     run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
 
     // Binning, in slot order.
-    for (uint32_t slot = first_slot; slot < next_slot; ++slot) {
-      if (!keep_slot[slot - first_slot]) {
+    for (uint32_t slot = 0; slot < next_slot; ++slot) {
+      if (!keep_slot[slot]) {
         ++s.stats.triangles_culled;
         continue;
       }
       ++s.stats.triangles_rasterized;
-      const RasterTriangle& t = s.triangles[slot];
+      RasterTriangle& t = scratch.triangles[slot];
+      t.slot = first_slot + slot;
       if (t.y_begin >= t.y_end) continue;
       const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
       const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
       for (int ty = ty0; ty <= ty1; ++ty)
-        for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(slot);
+        for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(t);
     }
   }
   s.pending.clear();

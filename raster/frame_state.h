@@ -41,6 +41,7 @@ struct PrepareScratch {
   UninitializedVector<unsigned> outcode;  // per vertex
   std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
   std::vector<uint8_t> keep_slot;  // by slot - first slot of the draw
+  UninitializedVector<RasterTriangle> triangles;  // the draw's set-up triangles, by slot - first slot
 };
 
 struct Frame::State {
@@ -49,11 +50,11 @@ struct Frame::State {
   int tiles_x = 0, tiles_y = 0;
   std::vector<DrawInput> pending;     // added, not yet prepared
   std::vector<DrawRecord> draws;      // by draw index (submission order)
-  // Set-up triangles by slot (submission order; clipped pieces in place of their triangle).
-  UninitializedVector<RasterTriangle> triangles;  // written by setup only for kept slots
+  // Triangles by slot (submission order; clipped pieces in place of their triangle).
   std::vector<uint32_t> slot_draw;    // draw index per slot
   UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot (kept slots)
-  std::vector<std::vector<uint32_t>> bins;  // per tile (row-major): slots in submission order
+  // Per tile (row-major): copies of the set-up triangles that touch it, in submission order.
+  std::vector<std::vector<RasterTriangle>> bins;
   FrameStats stats;
   PrepareScratch scratch;
 };

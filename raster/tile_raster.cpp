@@ -60,19 +60,12 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   }
   const int nv = frame.desc.num_varyings;
   const float ssaa = static_cast<float>(frame.desc.ssaa);
-  uint64_t passed = 0;
+  I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
 
-  const std::vector<uint32_t>& bin = frame.bins[tile];
-  for (std::size_t i = 0; i < bin.size(); ++i) {
-    // A tile's triangles are scattered through the frame's array: fetch ahead (latency bound).
-    constexpr std::size_t kAhead = 8;
-    if (i + kAhead < bin.size()) {
-      const char* next = reinterpret_cast<const char*>(&frame.triangles[bin[i + kAhead]]);
-      __builtin_prefetch(next);
-      __builtin_prefetch(next + sizeof(RasterTriangle) - 1);
-    }
-    const uint32_t slot = bin[i];
-    const RasterTriangle& t = frame.triangles[slot];
+  // The tile's own copies of its triangles, read in sequence (a shared array indexed per tile
+  // was latency bound: scattered reads and TLB misses).
+  for (const RasterTriangle& t : frame.bins[tile]) {
+    const uint32_t slot = t.slot;
     const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
     if (y_first >= y_last) continue;
     const int x_min = std::max(t.x_begin, tx0), x_max = std::min(t.x_end, tx1);
@@ -80,9 +73,13 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     const I8 slot8(static_cast<int32_t>(slot));
     const F8 zx(t.zx), x0(t.x0);
     const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
-    // Depth test and write of the samples `in` of the 8 at (x .. x+7, y); row = tile row base - tx0.
-    auto write8 = [&](int x, int y, int row, F8 z_row, M8 in) {
-      const F8 dx = (F8(static_cast<float>(x)) + lane_x) - x0;
+    // Sample centres x + k + 1/2 of the 8 lanes at x: exact in float (x < 2^14), so stepping them
+    // by 8 gives the same values as converting each x.
+    auto centres = [&](int x) { return F8(static_cast<float>(x)) + lane_x; };
+    // Depth test and write of the samples `in` of the 8 at (x .. x+7, y) with centres cx; row =
+    // tile row base - tx0.
+    auto write8 = [&](int x, F8 cx, int y, int row, F8 z_row, M8 in) {
+      const F8 dx = cx - x0;
       const F8 z = fma(zx, dx, z_row);
       float* depth = &w.depth[row + x];
       int32_t* ids = &w.slot[row + x];
@@ -99,7 +96,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         pass = andnot(pass, shader.discard(shader.shader, w.batch));
         if (none(pass)) return;
       }
-      passed += static_cast<uint64_t>(count(pass));
+      passed -= to_i8(pass);  // -1 in passing lanes
       // Full-width read-modify-write: lanes outside `in` keep their values (the buffer has 8
       // samples of padding after the last row).
       select(pass, z, old).storeu(depth);
@@ -127,10 +124,11 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
         const F8 z_row = z_of_row(y);
         const int row = (y - ty0) * kTileSize - tx0;
-        for (int x = x_first; x < x_max; x += 8) {
+        F8 cx = centres(x_first);
+        for (int x = x_first; x < x_max; x += 8, cx += F8(8.0f)) {
           // Covered: every E >= 0 (sign bits clear), and the sample is left of the tile's end.
           const M8 in = ((e0 | e1 | e2) > I8(-1)) & ((I8(x) + I8::step()) < x_end8);
-          write8(x, y, row, z_row, in);
+          write8(x, cx, y, row, z_row, in);
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
         }
         for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
@@ -165,11 +163,14 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       if (xl >= xr) continue;
       const F8 z_row = z_of_row(y);
       const int row = (y - ty0) * kTileSize - tx0;
-      for (int x = static_cast<int>(xl); x < xr; x += 8)
-        write8(x, y, row, z_row, M8::first(static_cast<int>(xr) - x));
+      F8 cx = centres(static_cast<int>(xl));
+      for (int x = static_cast<int>(xl); x < xr; x += 8, cx += F8(8.0f))
+        write8(x, cx, y, row, z_row, M8::first(static_cast<int>(xr) - x));
     }
   }
-  w.stats.samples_depth_passed += passed;
+  alignas(32) int32_t lanes[8];
+  passed.store(lanes);
+  for (const int32_t n : lanes) w.stats.samples_depth_passed += static_cast<uint64_t>(n);
 }
 
 }  // namespace specula::raster

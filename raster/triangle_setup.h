@@ -34,7 +34,10 @@ struct RasterTriangle {
   float z0, zx, zy;   // reversed-Z depth plane: z0 + zx*(x - x0) + zy*(y - y0), per sample
   uint32_t draw;      // index of the draw in the frame
   uint32_t discard;   // 1: the draw's shader discards (evaluated in the raster pass)
+  uint32_t slot;      // the triangle's slot in the frame (planes, draw), set when binned
 };
+// Tiles keep copies (Frame::State::bins) so that the raster pass reads them in sequence.
+static_assert(sizeof(RasterTriangle) == 96, "a bin entry is a triangle record; keep it compact");
 
 // Per triangle, the float planes the shading pass gathers (kPlaneStride(nv) floats):
 //   [0] x0 [1] y0 [2] front (1 or 0) [3..5] depth plane [6..8] 1/w plane, then for each varying
@@ -62,7 +65,7 @@ struct SetupDraw {
 };
 
 // Sets up `count` (1..8) triangles whose vertex indices are index[3i..3i+2] and writes triangle i
-// to raster[slot[i]] and planes[slot[i] * plane_stride]. Returns a bit per triangle that was kept
+// to raster[slot[i]] and planes[slot[i] * plane_stride] (all but RasterTriangle::slot). Returns a bit per triangle that was kept
 // (not culled by facing, zero area or an empty sample box); the others' outputs are unspecified.
 unsigned setup_triangles(const SetupVertices& vertices, const uint32_t* index, const uint32_t* slot,
                          int count, const SetupDraw& draw, RasterTriangle* raster, float* planes);
