@@ -109,7 +109,8 @@ void Frame::prepare() {
   auto &clip_index = scratch.clip_index, &clip_slot = scratch.clip_slot;
   auto& keep_slot = scratch.keep_slot;
   // Room for every triangle up front (only clipping can add more): growing per draw copied the
-  // arrays and faulted in fresh pages again and again (1M-triangle scenes, 50 draws).
+  // arrays and faulted in fresh pages again and again (1M-triangle scenes, 50 draws). Reserved,
+  // not touched: only kept triangles' pages are ever faulted in.
   {
     std::size_t total = s.slot_draw.size();
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
@@ -123,6 +124,7 @@ void Frame::prepare() {
     const std::size_t num_vertices = draw.positions.size();
     const std::size_t num_triangles = draw.indices.size() / 3;
     s.stats.triangles_in += num_triangles;
+    const SetupDraw setup{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard};
 
     // Vertices: outcode, and the snapped position of those inside every plane.
     screen.resize(num_vertices);
@@ -137,90 +139,93 @@ void Frame::prepare() {
       }
     }
 
-    // Triangles: slots in submission order; clipped ones become fans of pieces.
-    batch_index.clear(), batch_slot.clear(), clip_index.clear(), clip_slot.clear();
-    clipped.resize(0);
-    clipped.varyings.clear();
-    // Slots of this draw: first_slot + the slot numbers below, which count from 0.
-    const uint32_t first_slot = static_cast<uint32_t>(s.slot_draw.size());
-    uint32_t next_slot = 0;
-    for (std::size_t t = 0; t < num_triangles; ++t) {
-      const uint32_t* idx = &draw.indices[3 * t];
-      if (idx[0] >= num_vertices || idx[1] >= num_vertices || idx[2] >= num_vertices) {
-        ++s.stats.triangles_invalid;
-        continue;
+    // Triangles in chunks, so that the chunk's set-up results are still in cache when they are
+    // copied out. Within a chunk, slots count from 0 in submission order (clipped triangles
+    // become fans of pieces); kept triangles then get the frame's next slots, culled ones none.
+    constexpr std::size_t kChunk = 1024;
+    for (std::size_t chunk = 0; chunk < num_triangles; chunk += kChunk) {
+      batch_index.clear(), batch_slot.clear(), clip_index.clear(), clip_slot.clear();
+      clipped.resize(0);
+      clipped.varyings.clear();
+      uint32_t next_slot = 0;
+      for (std::size_t t = chunk; t < std::min(num_triangles, chunk + kChunk); ++t) {
+        const uint32_t* idx = &draw.indices[3 * t];
+        if (idx[0] >= num_vertices || idx[1] >= num_vertices || idx[2] >= num_vertices) {
+          ++s.stats.triangles_invalid;
+          continue;
+        }
+        const unsigned c0 = outcode[idx[0]], c1 = outcode[idx[1]], c2 = outcode[idx[2]];
+        if ((c0 | c1 | c2) & kInvalidVertex) {
+          ++s.stats.triangles_invalid;
+          continue;
+        }
+        if (c0 & c1 & c2) {  // entirely outside one plane
+          ++s.stats.triangles_culled;
+          continue;
+        }
+        if ((c0 | c1 | c2) == 0) {
+          batch_index.insert(batch_index.end(), idx, idx + 3);
+          batch_slot.push_back(next_slot++);
+          continue;
+        }
+        ++s.stats.triangles_clipped;
+        ClipVertex corner[3];
+        for (int k = 0; k < 3; ++k) {
+          corner[k].position = glm::dvec4(draw.positions[idx[k]]);
+          for (int j = 0; j < nv; ++j)
+            corner[k].attribute[j] = draw.varyings[static_cast<std::size_t>(idx[k]) * nv + j];
+        }
+        ClipVertex poly[kMaxClipVertices];
+        const int n = clip_triangle(volume, corner, nv, c0 | c1 | c2, poly);
+        if (n == 0) {
+          ++s.stats.triangles_culled;
+          continue;
+        }
+        const uint32_t first = static_cast<uint32_t>(clipped.x.size());
+        for (int i = 0; i < n; ++i) {
+          clipped.push(snap_vertex(poly[i].position, s.viewport));
+          for (int j = 0; j < nv; ++j) clipped.varyings.push_back(static_cast<float>(poly[i].attribute[j]));
+        }
+        for (int i = 1; i + 1 < n; ++i) {
+          clip_index.insert(clip_index.end(), {first, first + i, first + i + 1});
+          clip_slot.push_back(next_slot++);
+        }
       }
-      const unsigned c0 = outcode[idx[0]], c1 = outcode[idx[1]], c2 = outcode[idx[2]];
-      if ((c0 | c1 | c2) & kInvalidVertex) {
-        ++s.stats.triangles_invalid;
-        continue;
-      }
-      if (c0 & c1 & c2) {  // entirely outside one plane
-        ++s.stats.triangles_culled;
-        continue;
-      }
-      if ((c0 | c1 | c2) == 0) {
-        batch_index.insert(batch_index.end(), idx, idx + 3);
-        batch_slot.push_back(next_slot++);
-        continue;
-      }
-      ++s.stats.triangles_clipped;
-      ClipVertex corner[3];
-      for (int k = 0; k < 3; ++k) {
-        corner[k].position = glm::dvec4(draw.positions[idx[k]]);
-        for (int j = 0; j < nv; ++j)
-          corner[k].attribute[j] = draw.varyings[static_cast<std::size_t>(idx[k]) * nv + j];
-      }
-      ClipVertex poly[kMaxClipVertices];
-      const int n = clip_triangle(volume, corner, nv, c0 | c1 | c2, poly);
-      if (n == 0) {
-        ++s.stats.triangles_culled;
-        continue;
-      }
-      const uint32_t first = static_cast<uint32_t>(clipped.x.size());
-      for (int i = 0; i < n; ++i) {
-        clipped.push(snap_vertex(poly[i].position, s.viewport));
-        for (int j = 0; j < nv; ++j) clipped.varyings.push_back(static_cast<float>(poly[i].attribute[j]));
-      }
-      for (int i = 1; i + 1 < n; ++i) {
-        clip_index.insert(clip_index.end(), {first, first + i, first + i + 1});
-        clip_slot.push_back(next_slot++);
-      }
-    }
 
-    // Setup, eight at a time.
-    scratch.triangles.resize(next_slot);
-    s.slot_draw.resize(first_slot + next_slot, draw_index);
-    s.planes.resize(static_cast<std::size_t>(first_slot + next_slot) * stride);
-    float* const draw_planes = s.planes.data() + static_cast<std::size_t>(first_slot) * stride;
-    const SetupDraw setup{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard};
-    keep_slot.assign(next_slot, 0);
-    auto run = [&](const SetupVertices& vertices, const std::vector<uint32_t>& index,
-                   const std::vector<uint32_t>& slot) {
-      for (std::size_t i = 0; i < slot.size(); i += 8) {
-        const int count = static_cast<int>(std::min<std::size_t>(8, slot.size() - i));
-        const unsigned bits = setup_triangles(vertices, &index[3 * i], &slot[i], count, setup,
-                                              scratch.triangles.data(), draw_planes);
-        for (int k = 0; k < count; ++k) keep_slot[slot[i + k]] = (bits >> k) & 1u;
-      }
-    };
-    run(screen.view(nv, draw.varyings.data()), batch_index, batch_slot);
-    run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
+      // Setup, eight at a time, into the chunk's scratch.
+      scratch.triangles.resize(next_slot);
+      scratch.planes.resize(static_cast<std::size_t>(next_slot) * stride);
+      keep_slot.assign(next_slot, 0);
+      auto run = [&](const SetupVertices& vertices, const std::vector<uint32_t>& index,
+                     const std::vector<uint32_t>& slot) {
+        for (std::size_t i = 0; i < slot.size(); i += 8) {
+          const int count = static_cast<int>(std::min<std::size_t>(8, slot.size() - i));
+          const unsigned bits = setup_triangles(vertices, &index[3 * i], &slot[i], count, setup,
+                                                scratch.triangles.data(), scratch.planes.data());
+          for (int k = 0; k < count; ++k) keep_slot[slot[i + k]] = (bits >> k) & 1u;
+        }
+      };
+      run(screen.view(nv, draw.varyings.data()), batch_index, batch_slot);
+      run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
 
-    // Binning, in slot order.
-    for (uint32_t slot = 0; slot < next_slot; ++slot) {
-      if (!keep_slot[slot]) {
-        ++s.stats.triangles_culled;
-        continue;
+      // Kept triangles in slot order: frame slot, planes, bins.
+      for (uint32_t slot = 0; slot < next_slot; ++slot) {
+        if (!keep_slot[slot]) {
+          ++s.stats.triangles_culled;
+          continue;
+        }
+        ++s.stats.triangles_rasterized;
+        RasterTriangle& t = scratch.triangles[slot];
+        t.slot = static_cast<uint32_t>(s.slot_draw.size());
+        s.slot_draw.push_back(draw_index);
+        const float* planes = &scratch.planes[static_cast<std::size_t>(slot) * stride];
+        s.planes.insert(s.planes.end(), planes, planes + stride);
+        if (t.y_begin >= t.y_end) continue;
+        const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
+        const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
+        for (int ty = ty0; ty <= ty1; ++ty)
+          for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(t);
       }
-      ++s.stats.triangles_rasterized;
-      RasterTriangle& t = scratch.triangles[slot];
-      t.slot = first_slot + slot;
-      if (t.y_begin >= t.y_end) continue;
-      const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
-      const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
-      for (int ty = ty0; ty <= ty1; ++ty)
-        for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(t);
     }
   }
   s.pending.clear();

@@ -40,8 +40,10 @@ struct PrepareScratch {
   ScreenVertices screen, clipped;
   UninitializedVector<unsigned> outcode;  // per vertex
   std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
-  std::vector<uint8_t> keep_slot;  // by slot - first slot of the draw
-  UninitializedVector<RasterTriangle> triangles;  // the draw's set-up triangles, by slot - first slot
+  std::vector<uint8_t> keep_slot;  // by slot within the chunk
+  // Set-up triangles and their planes for one chunk of a draw, by slot within the chunk.
+  UninitializedVector<RasterTriangle> triangles;
+  UninitializedVector<float> planes;
 };
 
 struct Frame::State {
@@ -50,9 +52,10 @@ struct Frame::State {
   int tiles_x = 0, tiles_y = 0;
   std::vector<DrawInput> pending;     // added, not yet prepared
   std::vector<DrawRecord> draws;      // by draw index (submission order)
-  // Triangles by slot (submission order; clipped pieces in place of their triangle).
+  // Set-up triangles by slot: the kept ones in submission order (clipped pieces in place of their
+  // triangle); culled triangles take no slot.
   std::vector<uint32_t> slot_draw;    // draw index per slot
-  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot (kept slots)
+  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
   // Per tile (row-major): copies of the set-up triangles that touch it, in submission order.
   std::vector<std::vector<RasterTriangle>> bins;
   FrameStats stats;
