@@ -11,6 +11,10 @@ e.g. J.-M. Muller, "Elementary Functions", 3rd ed. 2016, ch. 3).
    error, because the error of n*log2(x) is multiplied by n and only a relative error keeps
    the final error independent of n (see exp2_poly.h).
  - exp2: 2^f = P(f), f in [-1/2, 1/2], relative error.
+ - exp2, constrained (the exp2-poly methods): P(f) = 1 + f R(f), so P(0) = 1 exactly and
+   x = 1 gives exactly 1 with no select; fitted in WEIGHTED ABSOLUTE error W(f) |P(f) - 2^f|,
+   W = 1 on [-1/2, 0] and 1/2 on (0, 1/2], because 2^t = 2^i P(f) with i = round(t) <= 0 sees
+   f > 0 only with i <= -1 (see pow_exp2_log2_bound in shading/cosn/exp2_poly.cpp).
  - sg: the a(n) of exp2(a*(x - 1)) that minimises max |2^(a(x-1)) - x^n| over x in [0, 1],
    tabulated as a(n)/n at log-spaced n and interpolated linearly in log n.
 Coefficients are rounded to float; the errors written are those of the rounded polynomials,
@@ -69,6 +73,59 @@ def remez(func, lo, hi, degree, iterations=40):
             break
         nodes = grid[ext]
     return coeffs
+
+
+def exp2_weight(f):
+    """W(f) of the constrained exp2 fit: 1 for f <= 0, 1/2 for f > 0."""
+    return np.where(f <= 0.0, 1.0, 0.5)
+
+
+def exp2_ratio(f):
+    """(2^f - 1) / f, with its limit ln 2 at f = 0."""
+    f = np.asarray(f, dtype=np.float64)
+    out = np.empty_like(f)
+    small = np.abs(f) < 1e-9
+    out[~small] = np.expm1(f[~small] * np.log(2.0)) / f[~small]
+    out[small] = np.log(2.0) * (1.0 + f[small] * np.log(2.0) / 2.0)
+    return out
+
+
+def fit_exp2_constrained(degree, iterations=60):
+    """P = 1 + f R(f) of the given degree minimising max W(f) |P(f) - 2^f| on [-1/2, 1/2]:
+    R ~ exp2_ratio with weight |f| W(f) (weighted Remez on a grid that skips f = 0).
+    Returns the float coefficients of P (low first) and the weighted error in exact arithmetic."""
+    def weight(f):
+        return np.abs(f) * exp2_weight(f)
+
+    grid = np.linspace(EXP_LO, EXP_HI, 400001)
+    grid = grid[grid != 0.0]
+    d = degree - 1  # degree of R
+    k = np.arange(d + 2)
+    nodes = 0.5 * (EXP_LO + EXP_HI) - 0.5 * (EXP_HI - EXP_LO) * np.cos(np.pi * (k + 0.5) / (d + 2))
+    coeffs = None
+    for _ in range(iterations):
+        f = exp2_ratio(nodes)
+        a = np.vander(nodes, d + 1, increasing=True)
+        # R(x_i) - g(x_i) = (-1)^i E / w(x_i)
+        a = np.hstack([a, (-(-1.0) ** k / weight(nodes))[:, None]])
+        coeffs = np.linalg.solve(a, f)[:-1]
+        err = weight(grid) * (np.polynomial.polynomial.polyval(grid, coeffs) - exp2_ratio(grid))
+        sign = np.sign(err)
+        breaks = np.flatnonzero(np.diff(sign) != 0) + 1
+        runs = np.split(np.arange(grid.size), breaks)
+        ext = [run[np.argmax(np.abs(err[run]))] for run in runs]
+        while len(ext) > d + 2:
+            if abs(err[ext[0]]) < abs(err[ext[-1]]):
+                ext = ext[1:]
+            else:
+                ext = ext[:-1]
+        if len(ext) < d + 2:
+            break
+        nodes = grid[ext]
+    c = np.concatenate([[1.0], coeffs]).astype(np.float32)
+    x = np.linspace(EXP_LO, EXP_HI, 2000001)
+    p = np.polynomial.polynomial.polyval(x, c.astype(np.float64))
+    return c, float(np.max(exp2_weight(x) * np.abs(p - np.exp2(x))))
 
 
 def rel_error(func, coeffs, lo, hi):
@@ -133,6 +190,12 @@ def generate():
         c, e = fit(np.exp2, EXP_LO, EXP_HI, deg)
         out.append(f"inline constexpr float kExp2P{deg}[] = {{{', '.join(hexf(v) for v in c)}}};\n")
         out.append(f"inline constexpr double kExp2P{deg}RelError = {e:.6e};\n")
+    out.append("\n// 2^f = P(f) = 1 + f R(f), f in [-1/2, 1/2], P(0) = 1 exactly: weighted absolute error\n")
+    out.append("// max W(f) |P(f) - 2^f|, W = 1 for f <= 0 and 1/2 for f > 0.\n")
+    for deg in range(3, 6):
+        c, e = fit_exp2_constrained(deg)
+        out.append(f"inline constexpr float kExp2C{deg}[] = {{{', '.join(hexf(v) for v in c)}}};\n")
+        out.append(f"inline constexpr double kExp2C{deg}WeightedError = {e:.6e};\n")
     out.append("\n// Spherical Gaussian exp2(a (x - 1)): best a(n)/n at n = 2^(kSgLog2NFirst + i * kSgLog2NStep),\n")
     out.append("// i = 0 .. kSgCount - 1 (n from 1/4 to 16384); linear in log2 n between entries.\n")
     first, step, count = -2.0, 0.25, 65

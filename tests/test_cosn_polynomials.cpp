@@ -52,6 +52,23 @@ double exp2_max_rel_error(const float (&p)[N]) {
   return worst;
 }
 
+// max W(f) |P(f) - 2^f| of the float evaluation, W = 1 for f <= 0 and 1/2 for f > 0 (kExp2C*).
+template <std::size_t N>
+double exp2_max_weighted_error(const float (&p)[N]) {
+  double worst = 0.0;
+  constexpr int kPoints = 1 << 18;
+  for (int i = 0; i <= kPoints; i += 8) {
+    alignas(32) float f[8];
+    for (int l = 0; l < 8; ++l) f[l] = static_cast<float>(-0.5 + static_cast<double>(i + l) / kPoints);
+    const F8 y = detail::horner(p, F8::load(f));
+    for (int l = 0; l < 8; ++l) {
+      const double w = f[l] <= 0.0f ? 1.0 : 0.5;
+      worst = std::max(worst, w * std::abs(y[l] - std::exp2(static_cast<double>(f[l]))));
+    }
+  }
+  return worst;
+}
+
 TEST(CosnPolynomials, Log2RelativeErrorWithinFittedBoundOnEveryFloat) {
   EXPECT_LE(log2_max_rel_error(k::kLog2Q2), k::kLog2Q2RelError + kSlack);
   EXPECT_LE(log2_max_rel_error(k::kLog2Q4), k::kLog2Q4RelError + kSlack);
@@ -62,6 +79,27 @@ TEST(CosnPolynomials, Exp2RelativeErrorWithinFittedBound) {
   EXPECT_LE(exp2_max_rel_error(k::kExp2P3), k::kExp2P3RelError + kSlack);
   EXPECT_LE(exp2_max_rel_error(k::kExp2P4), k::kExp2P4RelError + kSlack);
   EXPECT_LE(exp2_max_rel_error(k::kExp2P5), k::kExp2P5RelError + kSlack);
+}
+
+TEST(CosnPolynomials, ConstrainedExp2WeightedErrorWithinFittedBound) {
+  EXPECT_LE(exp2_max_weighted_error(k::kExp2C3), k::kExp2C3WeightedError + kSlack);
+  EXPECT_LE(exp2_max_weighted_error(k::kExp2C5), k::kExp2C5WeightedError + kSlack);
+}
+
+// The exp2-poly short path returns exactly 1 at x = 1 and at most 1 for f in [-1/2, 0] (the last
+// Horner step is fma(R(f), f, 1) with R > 0 and f <= 0).
+template <std::size_t N>
+void expect_one_at_zero_and_at_most_one_below(const float (&p)[N]) {
+  EXPECT_EQ(detail::horner(p, F8(0.0f))[0], 1.0f);
+  for (int i = 0; i <= 1 << 20; ++i) {
+    const float f = -0.5f * static_cast<float>(i) / static_cast<float>(1 << 20);
+    ASSERT_LE(detail::horner(p, F8(f))[0], 1.0f) << "f = " << f;
+  }
+}
+
+TEST(CosnPolynomials, ConstrainedExp2IsOneAtZeroAndAtMostOneBelowZero) {
+  expect_one_at_zero_and_at_most_one_below(k::kExp2C3);
+  expect_one_at_zero_and_at_most_one_below(k::kExp2C5);
 }
 
 TEST(CosnPolynomials, Log2OfSubnormalsAndPowersOfTwoIsExactInTheExponent) {

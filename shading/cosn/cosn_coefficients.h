@@ -38,6 +38,15 @@ inline constexpr double kExp2P6RelError = 1.550748e-08;
 inline constexpr float kExp2P7[] = {0x1p+0f, 0x1.62e43p-1f, 0x1.ebfbep-3f, 0x1.c6b08ap-5f, 0x1.3b29dcp-7f, 0x1.5d8a7p-10f, 0x1.446a2p-13f, 0x1.fe1784p-17f};
 inline constexpr double kExp2P7RelError = 2.692552e-09;
 
+// 2^f = P(f) = 1 + f R(f), f in [-1/2, 1/2], P(0) = 1 exactly: weighted absolute error
+// max W(f) |P(f) - 2^f|, W = 1 for f <= 0 and 1/2 for f > 0.
+inline constexpr float kExp2C3[] = {0x1p+0f, 0x1.62fe5cp-1f, 0x1.f0130ap-3f, 0x1.c09b9cp-5f};
+inline constexpr double kExp2C3WeightedError = 6.948452e-05;
+inline constexpr float kExp2C4[] = {0x1p+0f, 0x1.62e19ap-1f, 0x1.ec062cp-3f, 0x1.c9dc6ap-5f, 0x1.3949b8p-7f};
+inline constexpr double kExp2C4WeightedError = 2.174242e-06;
+inline constexpr float kExp2C5[] = {0x1p+0f, 0x1.62e424p-1f, 0x1.ebf9b4p-3f, 0x1.c6baa2p-5f, 0x1.3cecap-7f, 0x1.5ab438p-10f};
+inline constexpr double kExp2C5WeightedError = 6.443758e-08;
+
 // Spherical Gaussian exp2(a (x - 1)): best a(n)/n at n = 2^(kSgLog2NFirst + i * kSgLog2NStep),
 // i = 0 .. kSgCount - 1 (n from 1/4 to 16384); linear in log2 n between entries.
 inline constexpr double kSgLog2NFirst = -2.0;

@@ -38,11 +38,11 @@ struct Log2Reduction {
   F8 r, e;
 };
 inline Log2Reduction reduce_log2(F8 x) {
-  const I8 bits = as_int(x);
-  // k = floor(log2(x / sqrt(1/2))): the exponent that puts m in [sqrt(1/2), sqrt(2)).
-  const I8 k = (bits - I8(0x3f3504f3)) >> 23;
-  const F8 m = as_float(bits - (k << 23));
-  return {m - F8(1.0f), to_float(k)};
+  // bits - bits(sqrt(1/2)) = k 2^23 + j with j in [0, 2^23): k = floor(log2(x / sqrt(1/2))) is
+  // the exponent that puts m = x / 2^k in [sqrt(1/2), sqrt(2)), and m's bits are j + bits(sqrt(1/2)).
+  const I8 offset = as_int(x) - I8(0x3f3504f3);
+  const F8 m = as_float((offset & I8(0x007fffff)) + I8(0x3f3504f3));
+  return {m - F8(1.0f), to_float(offset >> 23)};
 }
 
 // log2 x for normal positive x, with the relative error of Q plus the rounding of the Horner
@@ -99,5 +99,8 @@ inline F8 pow_exp2_log2(F8 x, F8 n, const float (&q)[NQ], const float (&p)[NP]) 
 // maximised at T* above; the clamp to [-25, 0] only moves t' toward the true value or into the
 // flushed range. P adds exp_rel of a value <= 1; the flush adds < 2^-24 where it applies.
 double pow_exp2_log2_bound(double log_rel, double exp_rel);
+// The same for an exp2 polynomial given by its weighted absolute error (kExp2C*): max over
+// f in [-1/2, 1/2] of W(f) |P(f) - 2^f|, W = 1 for f <= 0, 1/2 for f > 0, plus its rounding.
+double pow_exp2_log2_bound_weighted(double log_rel, double exp_weighted);
 
 }  // namespace specula::cosn::detail

@@ -13,7 +13,9 @@
 // mid 7.3e-5 for every n; precise 1.9e-7 for every n.
 // Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode (read as 0
 // under DAZ); no subnormal intermediates (t is clamped to [-25, 0]).
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "shading/cosn/cosn_coefficients.h"
 #include "shading/cosn/exp2_log2.h"
@@ -21,13 +23,26 @@
 namespace specula::cosn {
 
 namespace detail {
-double pow_exp2_log2_bound(double log_rel, double exp_rel) {
+namespace {
+// max over T >= 0 of |2^t' - 2^t| for |t' - t| <= rho |t|, t = -T (exp2_log2.h).
+double error_from_t(double log_rel) {
   const double u = kUnitRoundoff;
   const double rho = (log_rel + 3.0 * u) * (1.0 + 1e-6);
   const double t_star = -std::log2(1.0 - rho) / rho;
-  const double from_t = rho / (1.0 - rho) * std::exp2(-t_star);
+  return rho / (1.0 - rho) * std::exp2(-t_star);
+}
+}  // namespace
+
+double pow_exp2_log2_bound(double log_rel, double exp_rel) {
   // 2^t' (1 + exp_rel) with 2^t' <= 1: the exp2 polynomial adds at most exp_rel.
+  const double from_t = error_from_t(log_rel);
   return from_t * (1.0 + exp_rel) + exp_rel + kFlushError;
+}
+
+double pow_exp2_log2_bound_weighted(double log_rel, double exp_weighted) {
+  // y = 2^i P(f), i = round(t') <= 0: i = 0 only with f <= 0 (weight 1), i <= -1 halves the
+  // error of any f (weight 1/2 covers f > 0), so |y - 2^t'| <= exp_weighted.
+  return error_from_t(log_rel) + exp_weighted + kFlushError;
 }
 }  // namespace detail
 
@@ -45,47 +60,52 @@ Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
     p.k = 1;
     p.c[0] = static_cast<float>(std::exp2(-25.0 / p.n));
   }
-  p.bound = detail::pow_exp2_log2_bound(q_err + detail::kPolySlack, p_err + detail::kPolySlack);
+  // The Horner rounding of P (relative 2u of a value <= 1) is absolute <= kPolySlack.
+  p.bound = detail::pow_exp2_log2_bound_weighted(q_err + detail::kPolySlack,
+                                                 p_err + detail::kPolySlack);
   return p;
 }
 
 Prepared prepare_fast(double n) {
-  return prepare_tier(kExp2PolyFast, n, k::kLog2Q2RelError,
-                                                             k::kExp2P3RelError);
+  return prepare_tier(kExp2PolyFast, n, k::kLog2Q2RelError, k::kExp2C3WeightedError);
 }
 Prepared prepare_mid(double n) {
-  return prepare_tier(kExp2PolyMid, n, k::kLog2Q4RelError,
-                                                            k::kExp2P3RelError);
+  return prepare_tier(kExp2PolyMid, n, k::kLog2Q4RelError, k::kExp2C3WeightedError);
 }
 Prepared prepare_precise(double n) {
-  return prepare_tier(kExp2PolyPrecise, n, k::kLog2Q7RelError,
-                                                                k::kExp2P5RelError);
+  return prepare_tier(kExp2PolyPrecise, n, k::kLog2Q7RelError, k::kExp2C5WeightedError);
 }
 
-// One tier: log2 polynomial Q, exp2 polynomial P.
-// Short path (n >= 1/4): x is raised to x0 = 2^(-25/n) first. That maps NaN, x <= 0, subnormal
-// and tiny x to x0, whose result (~2^-25, true value below 2^-25 (1 + 1e-3)) the flush turns
-// into 0, and it keeps t = n log2 x >= -25 (1 + rho) without clamping t. Results for x in
-// [x0, 1) are the ones of the general path bit for bit (there t >= -25 needs no clamp; below
-// x0 both flush). y <= 1 needs no min where P(0) < 1, P increasing on [-1/2, 0] (then for
-// t in [-1/2, 0], Horner rounds a value below P(0) to at most P(0); for t < -1/2, y <= P(1/2)/2).
+// One tier: log2 polynomial Q, exp2 polynomial P with P(0) = 1 exactly (kExp2C*).
+// Short path (n >= 1/4), the whole contract in two clamps and one mask: x is clamped to
+// [x0, 1], x0 = 2^(-25/n). NaN (max returns its second operand), x <= 0, subnormal and tiny x
+// become x0, whose result (~2^-25; their true value is below 2^-25 (1 + 1e-3)) the flush turns
+// into 0; x >= 1 and +inf become 1, where r = 0, t = 0, f = 0 and P(0) = 1 give exactly 1. The
+// lower clamp also keeps t = n log2 x >= -25 (1 + rho) without clamping t. For x in [x0, 1) the
+// results are the general path's bit for bit (t >= -25 there needs no clamp; below x0 both
+// flush). y <= 1 without a min: t <= 0; for t in [-1/2, 0] (i = 0) the last Horner step is
+// fma(R(f), f, 1) with R > 0 (R ~ ln 2) and f <= 0, which rounds to at most 1; for i <= -1,
+// y <= P(1/2)/2 (tests/test_cosn_contract.cpp checks every float where t is in [-1/2, 0]).
 template <const auto& Q, const auto& P>
 struct Exp2LogKernel {
-  static constexpr bool kMayExceedOne = !(P[0] < 1.0f);
+  static_assert(P[0] == 1.0f, "the short path needs P(0) = 1 exactly (kExp2C*)");
+  static constexpr int32_t kOneBits = std::bit_cast<int32_t>(1.0f);
+  static constexpr int32_t kFlushBits = std::bit_cast<int32_t>(detail::kFlushBelow);
   F8 n, x0;
   bool short_path;
   explicit Exp2LogKernel(const Prepared& p) : n(p.n), x0(p.c[0]), short_path(p.k == 1) {}
   F8 operator()(F8 x) const {
     if (!short_path) return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P));
-    F8 y = detail::exp2_poly(n * detail::log2_poly_normal(max(x, x0), Q), P);  // NaN -> x0
-    if constexpr (kMayExceedOne) y = min(y, F8(1.0f));
-    y = mask_to_zero(y >= F8(detail::kFlushBelow), y);
-    return select(x >= F8(1.0f), F8(1.0f), y);  // x > 1 and +inf: y is garbage there
+    // The upper clamp and the flush compare in integer lanes (same order for positive floats:
+    // max(x, x0) is positive, y is positive and finite), which spreads the work over more ports.
+    const F8 xc = as_float(min(as_int(max(x, x0)), I8(kOneBits)));
+    const F8 y = detail::exp2_poly(n * detail::log2_poly_normal(xc, Q), P);
+    return mask_to_zero(as_int(y) > I8(kFlushBits - 1), y);  // y >= 2^-24
   }
 };
-using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2P3>;
-using MidKernel = Exp2LogKernel<k::kLog2Q4, k::kExp2P3>;
-using PreciseKernel = Exp2LogKernel<k::kLog2Q7, k::kExp2P5>;
+using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2C3>;
+using MidKernel = Exp2LogKernel<k::kLog2Q4, k::kExp2C3>;
+using PreciseKernel = Exp2LogKernel<k::kLog2Q7, k::kExp2C5>;
 
 }  // namespace
 
