@@ -1,18 +1,19 @@
 // exp2-poly-fast | exp2-poly-mid | exp2-poly-precise: x^n = exp2(n * log2 x) with our own
-// minimax polynomials (scripts/fit_cosn.py, Remez; log2 in relative error), kernel in
-// exp2_log2.h.
+// minimax polynomials (scripts/fit_cosn.py, Remez; log2 in relative error, exp2 with P(0) = 1 in
+// weighted absolute error), kernel in exp2_log2.h.
 //
-// Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f); degrees (Q, P): fast (2, 3),
-// mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy, 2017),
-// coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
-// Cost: (deg Q + deg P + 2) fma plus ~15 integer/compare lane ops: ~5-7 ns per eight lanes on
-// the reference machine, 6.4x faster than SLEEF powf8_u10 for mid (README "cos^n methods").
-// Certified bound (every n in [0, 10000]; n-independent): fast 1.015e-3, mid 9.36e-5,
-// precise 5.27e-7 (pow_exp2_log2_bound).  Measured max abs error, n in {0.5 .. 10000}
-// (specula cosn accuracy): fast 3.9e-4 (n = 0.5) .. 9.6e-4 (n = 8) .. 4.1e-4 (n = 1000);
-// mid 7.3e-5 for every n; precise 1.9e-7 for every n.
-// Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode (read as 0
-// under DAZ); no subnormal intermediates (t is clamped to [-25, 0]).
+// Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f) = 1 + f R(f); degrees (Q, P): fast
+// (2, 3), mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy,
+// 2017), coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
+// Cost (n >= 1/4, the short path below): deg Q + deg P + 2 fma/mul plus 13 other lane ops
+// (mid: 24 in all); ~3.3-4 ns per eight lanes through the span entry on the reference machine,
+// ~9-10x faster than SLEEF powf8_u10 for mid (README "cos^n methods").
+// Certified bound (every n in [0, 10000]; n-independent): fast 1.010e-3, mid 8.82e-5,
+// precise 4.37e-7 (pow_exp2_log2_bound_weighted).  Measured max abs error, n in {0.5 .. 1000}
+// (specula cosn accuracy): fast 4.2e-4 (n = 0.5) .. 9.7e-4 (n = 8) .. 4.2e-4 (n = 1000);
+// mid 7.1e-5 (n = 0.5) .. 8.4e-5 (n = 8) .. 8.0e-5 (n = 1000); precise <= 1.7e-7.
+// Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode for n < 1/4
+// (read as 0 under DAZ; for n >= 1/4 their x^n < 2^-31 flushes); no subnormal intermediates.
 #include <bit>
 #include <cmath>
 #include <cstdint>
