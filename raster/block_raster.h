@@ -14,8 +14,8 @@
 
 namespace specula::raster {
 
-// Largest |a|, |b| (24.8, so 64 samples) of a block-path triangle: its vertex box is at most
-// 64 x 64 samples, because the box's width is max |b| and its height max |a| over the edges.
+// Largest vertex box side (24.8, so 64 samples) of a block-path triangle; it bounds |a| and |b|
+// of every edge (a and b are differences of vertex coordinates).
 inline constexpr int32_t kBlockMaxExtent = 64 << 8;
 
 // |E| at any sample the block path evaluates: a centre at most 8 samples (block alignment and
@@ -28,9 +28,10 @@ inline constexpr int64_t kBlockEdgeBound =
 static_assert(kBlockEdgeBound + 2 * (int64_t{2048} * kBlockMaxExtent) < (int64_t{1} << 31));
 
 inline bool uses_block_path(const RasterTriangle& t) {
-  int32_t extent = 0;  // |a|, |b| <= 2^24 + 2: no overflow in the negation
-  for (int k = 0; k < 3; ++k) extent = std::max({extent, t.a[k], -t.a[k], t.b[k], -t.b[k]});
-  return extent <= kBlockMaxExtent;
+  // |coordinates| <= 2^23 + 1: the differences do not overflow.
+  const int32_t width = std::max({t.x[0], t.x[1], t.x[2]}) - std::min({t.x[0], t.x[1], t.x[2]});
+  const int32_t height = std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]});
+  return std::max(width, height) <= kBlockMaxExtent;
 }
 
 }  // namespace specula::raster

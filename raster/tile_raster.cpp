@@ -66,12 +66,14 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   // was latency bound: scattered reads and TLB misses).
   for (const RasterTriangle& t : frame.bins[tile]) {
     const uint32_t slot = t.slot;
-    const int y_first = std::max(t.y_begin, ty0), y_last = std::min(t.y_end, ty1);
+    const int y_first = std::max<int>(t.y_begin, ty0), y_last = std::min<int>(t.y_end, ty1);
     if (y_first >= y_last) continue;
-    const int x_min = std::max(t.x_begin, tx0), x_max = std::min(t.x_end, tx1);
+    const int x_min = std::max<int>(t.x_begin, tx0), x_max = std::min<int>(t.x_end, tx1);
     const bool discard = t.discard && shader.discard != nullptr;
     const I8 slot8(static_cast<int32_t>(slot));
-    const F8 zx(t.zx), x0(t.x0);
+    const EdgeEquations edges = edge_equations(t);
+    const F8 zx(t.zx), x0(static_cast<float>(t.x[0]) * (1.0f / kSubpixelOne));
+    const float y0 = static_cast<float>(t.y[0]) * (1.0f / kSubpixelOne);
     const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
     // Sample centres x + k + 1/2 of the 8 lanes at x: exact in float (x < 2^14), so stepping them
     // by 8 gives the same values as converting each x.
@@ -103,7 +105,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       select(pass, slot8, I8::loadu(ids)).storeu(ids);
     };
     auto z_of_row = [&](int y) {
-      const float dy = (static_cast<float>(y) + 0.5f) - t.y0;
+      const float dy = (static_cast<float>(y) + 0.5f) - y0;
       return fma(F8(t.zy), F8(dy), F8(t.z0));
     };
 
@@ -112,12 +114,12 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       const int x_first = x_min & ~7;
       I8 e_row[3], e_step_x[3], e_step_y[3];
       for (int k = 0; k < 3; ++k) {
-        const int64_t e = int64_t{t.a[k]} * (256 * int64_t{x_first} + 128) +
-                          int64_t{t.b[k]} * (256 * int64_t{y_first} + 128) + t.c[k];
+        const int64_t e = int64_t{edges.a[k]} * (256 * int64_t{x_first} + 128) +
+                          int64_t{edges.b[k]} * (256 * int64_t{y_first} + 128) + edges.c[k];
         assert(e >= -kBlockEdgeBound && e <= kBlockEdgeBound);
-        e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * t.a[k]);
-        e_step_x[k] = I8(8 * 256 * t.a[k]);
-        e_step_y[k] = I8(256 * t.b[k]);
+        e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * edges.a[k]);
+        e_step_x[k] = I8(8 * 256 * edges.a[k]);
+        e_step_y[k] = I8(256 * edges.b[k]);
       }
       const I8 x_end8(x_max);
       for (int y = y_first; y < y_last; ++y) {
@@ -141,14 +143,14 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     EdgeWalk edge[3];
     int64_t is_left[3], is_right[3];
     for (int k = 0; k < 3; ++k) {
-      const int64_t a = t.a[k], b = t.b[k];
+      const int64_t a = edges.a[k], b = edges.b[k];
       is_left[k] = -static_cast<int64_t>(a > 0);
       is_right[k] = -static_cast<int64_t>(a < 0);
       if (a == 0) {
         edge[k].start(0, 0, 1);
         continue;
       }
-      const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + t.c[k] + 128 * a;
+      const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + edges.c[k] + 128 * a;
       edge[k].start(n, 256 * b, 256 * (a > 0 ? a : -a));
     }
     constexpr int64_t kFar = int64_t{1} << 40;  // beyond any sample coordinate

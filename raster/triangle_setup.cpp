@@ -73,22 +73,6 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   keep &= (x_begin < x_end) & (y_begin < y_end);
   if (none(keep)) return 0;
 
-  // Edges k = (1->2), (2->0), (0->1): a = Yi - Yj, b = Xj - Xi, c = -(a Xi + b Yi) - bias.
-  alignas(32) int32_t ea[3][8], eb[3][8];
-  alignas(32) double ec[3][8];
-  {
-    const I8 xs[3] = {X1, X2, X0}, ys[3] = {Y1, Y2, Y0}, xe[3] = {X2, X0, X1}, ye[3] = {Y2, Y0, Y1};
-    for (int k = 0; k < 3; ++k) {
-      const I8 a = ys[k] - ye[k], b = xe[k] - xs[k];
-      D8 c = -(D8(a) * D8(xs[k]) + D8(b) * D8(ys[k]));
-      const M8 top_left = (a > I8(0)) | ((a == I8(0)) & (b > I8(0)));
-      c = select(top_left, c, c - D8(1.0));
-      a.store(ea[k]);
-      b.store(eb[k]);
-      c.storeu(ec[k]);
-    }
-  }
-
   // Planes relative to vertex 0, in samples: det = dx1 dy2 - dx2 dy1 = area / 65536 (> 0).
   const float kInvOne = 1.0f / kSubpixelOne;
   const D8 inv_one(static_cast<double>(kInvOne));
@@ -102,7 +86,9 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   plane(D8(q0), D8(q1), D8(q2), dx1, dy1, dx2, dy2, inv_det, qx, qy);
   const F8 x0f = to_float(X0) * F8(kInvOne), y0f = to_float(Y0) * F8(kInvOne);
 
-  alignas(32) int32_t xb[8], xe[8], yb[8], ye[8];
+  // The edge equations are not stored: the raster pass derives them from the vertices.
+  alignas(32) int32_t vx[3][8], vy[3][8], xb[8], xe[8], yb[8], ye[8];
+  X0.store(vx[0]), X1.store(vx[1]), X2.store(vx[2]), Y0.store(vy[0]), Y1.store(vy[1]), Y2.store(vy[2]);
   alignas(32) float x0s[8], y0s[8], z0s[8], zxs[8], zys[8], q0s[8], qxs[8], qys[8], fronts[8];
   x_begin.store(xb), x_end.store(xe), y_begin.store(yb), y_end.store(ye);
   x0f.store(x0s), y0f.store(y0s), d0.store(z0s), zx.store(zxs), zy.store(zys);
@@ -114,15 +100,16 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   for (int i = 0; i < count; ++i) {
     if (!((keep_bits >> i) & 1u)) continue;
     RasterTriangle& t = raster[slot[i]];
-    for (int k = 0; k < 3; ++k) {
-      t.a[k] = ea[k][i];
-      t.b[k] = eb[k][i];
-      t.c[k] = static_cast<int64_t>(ec[k][i]);
+    for (int k = 0; k < 3; ++k) t.x[k] = vx[k][i], t.y[k] = vy[k][i];
+    int32_t y_begin = yb[i], y_end = ye[i];
+    if (t.y[0] == t.y[1] || t.y[1] == t.y[2] || t.y[2] == t.y[0]) {  // a horizontal edge
+      const EdgeEquations e = edge_equations(t);
+      for (int k = 0; k < 3; ++k)
+        if (e.a[k] == 0) horizontal_edge_rows(e.b[k], e.c[k], y_begin, y_end);
     }
-    t.x_begin = xb[i], t.x_end = xe[i], t.y_begin = yb[i], t.y_end = ye[i];
-    for (int k = 0; k < 3; ++k)
-      if (t.a[k] == 0) horizontal_edge_rows(t.b[k], t.c[k], t.y_begin, t.y_end);
-    t.x0 = x0s[i], t.y0 = y0s[i];
+    // In [0, 16384] (the sample box is clamped to the grid): int16.
+    t.x_begin = static_cast<int16_t>(xb[i]), t.x_end = static_cast<int16_t>(xe[i]);
+    t.y_begin = static_cast<int16_t>(y_begin), t.y_end = static_cast<int16_t>(y_end);
     t.z0 = z0s[i], t.zx = zxs[i], t.zy = zys[i];
     t.draw = draw.draw;
     t.discard = draw.discard ? 1u : 0u;

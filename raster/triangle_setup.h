@@ -7,9 +7,10 @@
 //
 // Formats: vertex positions are 24.8 fixed point in sample units (raster/snap.h), |X|,|Y| <= 2^23.
 // Edge function E(X, Y) = a*X + b*Y + c in units of 1/65536 sample^2: a, b are differences of
-// 24.8 coordinates (|a|, |b| <= 2^24 + 2, int32); c needs up to 2^49 (int64; computed in double,
-// exact below 2^53, so it is the same whichever endpoint of the edge it is computed from — a shared
-// edge is therefore bit-identical in both triangles, with opposite sign).
+// 24.8 coordinates (|a|, |b| <= 2^24 + 2, int32); c needs up to 2^49 (int64, exact, so it is the
+// same whichever endpoint of the edge it is computed from — a shared edge is therefore
+// bit-identical in both triangles, with opposite sign). Setup stores the vertices, not the
+// equations; edge_equations() derives them where they are used.
 // A sample centre (X, Y) = (256x + 128, 256y + 128) is covered when E >= 0 for all three edges; c
 // already carries the top-left rule (-1 on edges that are neither top nor left, so E = 0 there
 // fails).
@@ -22,22 +23,40 @@
 
 namespace specula::raster {
 
-// What the rasterization pass needs of a triangle (winding normalised: interior E > 0).
-struct RasterTriangle {
-  int64_t c[3];  // edge constants, 1/65536 sample^2, top-left bias included
-  int32_t a[3];  // dE/dX per edge (1/256 sample units of X)
-  int32_t b[3];  // dE/dY per edge
-  // Samples that can be covered lie in [x_begin, x_end) x [y_begin, y_end), clamped to the grid;
-  // y is exact for horizontal edges (their rows are decided here, not per row).
-  int32_t x_begin, x_end, y_begin, y_end;
-  float x0, y0;       // snapped vertex 0 in samples: the origin of the planes
-  float z0, zx, zy;   // reversed-Z depth plane: z0 + zx*(x - x0) + zy*(y - y0), per sample
+// What the rasterization pass needs of a triangle, in one cache line: tiles keep copies
+// (Frame::State::bins), and the edge equations are recomputed from the vertices (edge_equations()).
+struct alignas(64) RasterTriangle {
+  int32_t x[3], y[3];  // snapped vertices, 24.8, winding normalised (interior E > 0)
+  // Samples that can be covered lie in [x_begin, x_end) x [y_begin, y_end), clamped to the grid
+  // (<= 16384: int16); y is exact for horizontal edges (their rows are decided here, not per row).
+  int16_t x_begin, x_end, y_begin, y_end;
+  float z0, zx, zy;   // reversed-Z depth plane: z0 + zx*(x - x0) + zy*(y - y0), per sample, from
+                      // vertex 0 (x0, y0) = (x[0], y[0]) / 256 in samples (exact in float)
   uint32_t draw;      // index of the draw in the frame
   uint32_t discard;   // 1: the draw's shader discards (evaluated in the raster pass)
   uint32_t slot;      // the triangle's slot in the frame (planes, draw), set when binned
 };
-// Tiles keep copies (Frame::State::bins) so that the raster pass reads them in sequence.
-static_assert(sizeof(RasterTriangle) == 96, "a bin entry is a triangle record; keep it compact");
+static_assert(sizeof(RasterTriangle) == 64, "a bin entry is one cache line");
+
+// The three edge functions E = a X + b Y + c of a triangle, edges k = (1->2), (2->0), (0->1):
+// a = Yi - Yj, b = Xj - Xi, c = -(a Xi + b Yi) - (0 on top and left edges, else 1). Exact in
+// int64 (|c| < 2^50), so a shared edge is the same in both triangles, with opposite sign.
+struct EdgeEquations {
+  int64_t c[3];  // 1/65536 sample^2, top-left bias included
+  int32_t a[3];  // dE/dX (1/256 sample units of X)
+  int32_t b[3];  // dE/dY
+};
+inline EdgeEquations edge_equations(const RasterTriangle& t) {
+  EdgeEquations e;
+  for (int k = 0; k < 3; ++k) {
+    const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;  // start (k+1)%3, end (k+2)%3
+    const int32_t a = t.y[i] - t.y[j], b = t.x[j] - t.x[i];
+    const bool top_left = a > 0 || (a == 0 && b > 0);
+    e.a[k] = a, e.b[k] = b;
+    e.c[k] = -(int64_t{a} * t.x[i] + int64_t{b} * t.y[i]) - (top_left ? 0 : 1);
+  }
+  return e;
+}
 
 // Per triangle, the float planes the shading pass gathers (kPlaneStride(nv) floats):
 //   [0] x0 [1] y0 [2] front (1 or 0) [3..5] depth plane [6..8] 1/w plane, then for each varying
