@@ -49,6 +49,9 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   }
 
   const int nv = frame.desc.num_varyings;
+  const int stride = plane_stride(nv);
+  const int record_bytes = stride * static_cast<int>(sizeof(float));
+  constexpr int kPrefetchAhead = 16;  // samples
   const float ssaa = static_cast<float>(frame.desc.ssaa);
   PixelBatch& batch = w.batch;
   alignas(32) float rgb_lanes[3][8];
@@ -58,6 +61,14 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     batch.draw = frame.draws[draw_first + g].draw_id;
     for (int i = begin; i < end; i += 8) {
       const int n = std::min(8, end - i);
+      // The plane records are scattered over the frame (cache misses): ask for those of the
+      // batch after next while this one is shaded.
+      for (int k = i + kPrefetchAhead; k < std::min(i + kPrefetchAhead + 8, end); ++k) {
+        const char* record = reinterpret_cast<const char*>(
+            frame.planes.data() + static_cast<std::size_t>(w.slot[visible[k]]) * stride);
+        for (int at = 0; at < record_bytes + 63; at += 64)
+          __builtin_prefetch(record + std::min(at, record_bytes - 1));
+      }
       const int32_t* index_lanes = &visible[i];
       // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
       const I8 sample = select(M8::first(n), I8::loadu(index_lanes), I8(index_lanes[0]));
