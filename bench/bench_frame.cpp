@@ -9,7 +9,8 @@
 // the label names it).
 //   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
 //                 4 lights, n = 32, blinn, exact and auto; and redraw/ of default and large
-//                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float and auto
+//                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float, auto and
+//                 schlick (the cheapest method: the floor of the shading stage)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
 //                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
@@ -145,10 +146,12 @@ int main(int argc, char** argv) {
         for (const char* cosn : {"exact", "auto"})
           add({scene, w, h, 4, 32.0f, ShadingModel::blinn, cosn});
     // The auto-vs-exact comparison of the shading stage (issue 5): scene drawn again each time.
+    // schlick (about 1.3 ns per eight lanes, the cheapest method) shows the floor: the shading
+    // stage without the cost of cos^n, which no method can go below.
     for (const char* scene : {"default", "large"})
       for (int lights : {1, 4})
         for (float n : {32.0f, 1000.0f})
-          for (const char* cosn : {"pow-float", "auto"})
+          for (const char* cosn : {"pow-float", "auto", "schlick"})
             add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
   }
   benchmark::RunSpecifiedBenchmarks();
