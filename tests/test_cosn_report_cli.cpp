@@ -27,13 +27,12 @@ class CosnReportCli : public CliTest {
 TEST_F(CosnReportCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
   const fs::path out = dir / "report";
   const std::string to = " --min-time 0.001 --out " + q(out);
-  // {arguments, what the message must name}
+  // {arguments, what the message must name}. (Every CLI start costs a noticeable fraction of a
+  // second; the other bad exponents are the same parser, tested in test_cosn_cli.cpp.)
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--methods schlick,nope --n 8" + to, "unknown method 'nope'"},
       {"--methods schlick --n ''" + to, "--n: empty list"},
       {"--methods schlick --n 8,-1" + to, "'-1' is negative"},
-      {"--methods schlick --n 8,20000" + to, "'20000' is above 10000"},
-      {"--methods schlick --n 8,abc" + to, "'abc' is not a number"},
       {"--methods schlick --n 8 --min-time 0 --out " + q(out), "min-time"},
       {"--methods schlick --n 8", "--out"}};
   for (const auto& [args, word] : cases) {
