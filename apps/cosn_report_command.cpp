@@ -135,10 +135,19 @@ std::string methods_csv(const std::vector<const cosn::Method*>& methods) {
   return csv;
 }
 
+// Keeps the first of equal elements, in order.
+template <class T>
+void drop_repeats(std::vector<T>& v) {
+  for (auto it = v.begin(); it != v.end(); ++it) v.erase(std::remove(it + 1, v.end(), *it), v.end());
+}
+
 void run_report(const ReportArgs& a, const std::string& command_line) {
   if (a.out.empty()) throw Failure("--out: give the report folder");
-  const auto methods = cosn_cli::parse_methods(a.methods);
-  const auto ns = cosn_cli::parse_exponents(a.n_list);
+  // Each method and n once, in the order given (a repeat would be a second row of the same key).
+  auto methods = cosn_cli::parse_methods(a.methods);
+  auto ns = cosn_cli::parse_exponents(a.n_list);
+  drop_repeats(methods);
+  drop_repeats(ns);
   const PythonScript plot = find_python_script("plot_cosn_report.py");  // fails before any work
   cosn_cli::require_writable_dir(a.out);
   StagingFolder staging{fs::path(a.out)};

@@ -60,7 +60,8 @@ TEST_F(CosnReportCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
 TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
   const fs::path out = dir / "report";
   const CommandResult r =
-      report("--methods schlick,exp2-poly-mid --n 8,1000 --min-time 0.001 --out " + q(out));
+      // (A method or n given twice is measured once.)
+      report("--methods schlick,exp2-poly-mid,schlick --n 8,1000,8 --min-time 0.001 --out " + q(out));
   if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
     GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
   ASSERT_EQ(r.exit_code, 0) << r.output;
