@@ -21,18 +21,45 @@ struct DrawRecord {
   bool needs_discard = false;
 };
 
+// Post-transform vertices of one draw, plus the vertices clipping creates.
+struct ScreenVertices {
+  UninitializedVector<int32_t> x, y;
+  UninitializedVector<float> depth, inv_w;
+  std::vector<float> varyings;
+  void push(const SnappedVertex& s) {
+    x.push_back(s.x), y.push_back(s.y), depth.push_back(s.depth), inv_w.push_back(s.inv_w);
+  }
+  void resize(std::size_t n) { x.resize(n), y.resize(n), depth.resize(n), inv_w.resize(n); }
+  SetupVertices view(int num_varyings, const float* vary) const {
+    return {x.data(), y.data(), depth.data(), inv_w.data(), vary, num_varyings};
+  }
+};
+
+// Frame::prepare()'s per-draw working arrays, kept between draws and frames for their capacity.
+struct PrepareScratch {
+  ScreenVertices screen, clipped;
+  UninitializedVector<unsigned> outcode;  // per vertex
+  std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
+  std::vector<uint8_t> keep_slot;  // by slot within the chunk
+  // Set-up triangles and their planes for one chunk of a draw, by slot within the chunk.
+  UninitializedVector<RasterTriangle> triangles;
+  UninitializedVector<float> planes;
+};
+
 struct Frame::State {
   FrameDesc desc;
   Viewport viewport;  // the sample grid: width*ssaa x height*ssaa
   int tiles_x = 0, tiles_y = 0;
   std::vector<DrawInput> pending;     // added, not yet prepared
   std::vector<DrawRecord> draws;      // by draw index (submission order)
-  // Set-up triangles by slot (submission order; clipped pieces in place of their triangle).
-  UninitializedVector<RasterTriangle> triangles;  // written by setup only for kept slots
+  // Set-up triangles by slot: the kept ones in submission order (clipped pieces in place of their
+  // triangle); culled triangles take no slot.
   std::vector<uint32_t> slot_draw;    // draw index per slot
-  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot (kept slots)
-  std::vector<std::vector<uint32_t>> bins;  // per tile (row-major): slots in submission order
+  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
+  // Per tile (row-major): copies of the set-up triangles that touch it, in submission order.
+  std::vector<std::vector<RasterTriangle>> bins;
   FrameStats stats;
+  PrepareScratch scratch;
 };
 
 // Per-thread tile buffers; sized so that one tile's state stays in L2.
@@ -43,6 +70,7 @@ struct TileWorker::State {
   alignas(64) float color[3][kTileSamples + 8];  // linear RGB of covered samples (shading pass)
   std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
   std::vector<uint32_t> group_count;           // counting sort of samples by draw
+  std::vector<uint32_t> group_fill;            // its write positions
   PixelBatch batch;
   FrameStats stats;
 };
