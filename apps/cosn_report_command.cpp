@@ -43,7 +43,7 @@ struct ReportArgs {
   // Dense enough for the cost-against-n steps of square-multiply; includes the Pareto n.
   std::string n_list = "0.5,1,2,3,5,8,12,16,32,50,64,100,128,256,512,1000";
   std::string methods = "all";
-  double min_time = 0.03;  // seconds per Google Benchmark entry
+  double min_time = 0.02;  // seconds per Google Benchmark entry
 };
 
 // While alive, stdout and stderr go to the end of `log` (the tables the measurement functions

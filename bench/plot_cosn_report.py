@@ -338,7 +338,9 @@ code { background: #eee; padding: 0 3px; }
 <p>Measured %s on %s; %s lanes, one thread. Command: <code>%s</code>
 (Google Benchmark min time %s s per entry). Errors are max abs errors over x in [0, 1]
 (2<sup>20</sup>+1 uniform points plus every float in [0.99, 1)) against double <code>std::pow</code>
-with the cosn rule, in IEEE mode; costs are ns per eight lanes, 1024 inputs per iteration in L1.
+with the cosn rule, in IEEE mode; costs are ns per eight lanes, 1024 inputs per iteration in L1
+(our methods through the span entry, one call for all 1024 values, the <code>ns_per_8</code> column
+of bench.csv; the pow peers as a loop of eight-lane calls, which is their API).
 Timings on a shared machine vary by tens of percent between runs; compare within one report.</p>
 <p>Data: <a href="accuracy.csv">accuracy.csv</a>, <a href="bench.csv">bench.csv</a>,
 <a href="pow_peers_accuracy.csv">pow_peers_accuracy.csv</a>, <a href="methods.csv">methods.csv</a>,
