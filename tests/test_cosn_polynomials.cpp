@@ -38,35 +38,31 @@ double log2_max_rel_error(const float (&q)[N]) {
   return worst;
 }
 
-template <std::size_t N>
-double exp2_max_rel_error(const float (&p)[N]) {
+// max over f in [-1/2, 1/2] (2^18 + 1 points) of error(P(f) in float lanes, f).
+template <std::size_t N, class Error>
+double exp2_max_error(const float (&p)[N], Error error) {
   double worst = 0.0;
   constexpr int kPoints = 1 << 18;
   for (int i = 0; i <= kPoints; i += 8) {
     alignas(32) float f[8];
     for (int l = 0; l < 8; ++l) f[l] = static_cast<float>(-0.5 + static_cast<double>(i + l) / kPoints);
     const F8 y = detail::horner(p, F8::load(f));
-    for (int l = 0; l < 8; ++l)
-      worst = std::max(worst, std::abs(y[l] / std::exp2(static_cast<double>(f[l])) - 1.0));
+    for (int l = 0; l < 8; ++l) worst = std::max(worst, error(static_cast<double>(y[l]), static_cast<double>(f[l])));
   }
   return worst;
+}
+
+template <std::size_t N>
+double exp2_max_rel_error(const float (&p)[N]) {
+  return exp2_max_error(p, [](double y, double f) { return std::abs(y / std::exp2(f) - 1.0); });
 }
 
 // max W(f) |P(f) - 2^f| of the float evaluation, W = 1 for f <= 0 and 1/2 for f > 0 (kExp2C*).
 template <std::size_t N>
 double exp2_max_weighted_error(const float (&p)[N]) {
-  double worst = 0.0;
-  constexpr int kPoints = 1 << 18;
-  for (int i = 0; i <= kPoints; i += 8) {
-    alignas(32) float f[8];
-    for (int l = 0; l < 8; ++l) f[l] = static_cast<float>(-0.5 + static_cast<double>(i + l) / kPoints);
-    const F8 y = detail::horner(p, F8::load(f));
-    for (int l = 0; l < 8; ++l) {
-      const double w = f[l] <= 0.0f ? 1.0 : 0.5;
-      worst = std::max(worst, w * std::abs(y[l] - std::exp2(static_cast<double>(f[l]))));
-    }
-  }
-  return worst;
+  return exp2_max_error(p, [](double y, double f) {
+    return (f <= 0.0 ? 1.0 : 0.5) * std::abs(y - std::exp2(f));
+  });
 }
 
 TEST(CosnPolynomials, Log2RelativeErrorWithinFittedBoundOnEveryFloat) {
