@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "raster/frame.h"
@@ -27,6 +28,19 @@ std::vector<std::pair<uint32_t, uint32_t>> oracle_hits(const DrawInput& d) {
     hits.push_back({0u, static_cast<uint32_t>(s.y * kW + s.x)});
   std::sort(hits.begin(), hits.end());
   return hits;
+}
+
+// A draw of these positions and indices, no culling.
+DrawInput uncull_draw(std::span<const glm::vec4> clip, std::span<const uint32_t> indices) {
+  DrawInput d;
+  d.positions = clip, d.indices = indices, d.cull = raster::CullMode::none;
+  return d;
+}
+
+FrameDesc frame_desc() {
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH;
+  return desc;
 }
 
 // A good triangle (vertices 0-2), then bad ones; `bad` holds 3 vertices per bad triangle.
@@ -98,13 +112,8 @@ TEST(RasterDegenerate, IndexOutOfRangeIsInvalidNotRead) {
 TEST(RasterDegenerate, VertexAtWZeroIsClippedLikeTheOracle) {
   const std::vector<glm::vec4> clip = {{0.3f, 0.2f, 0, 0}, {-0.5f, -0.5f, 0.2f, 1}, {0.6f, -0.4f, 0.2f, 1}};
   const std::vector<uint32_t> indices = {0, 1, 2};
-  DrawInput d;
-  d.positions = clip, d.indices = indices, d.cull = raster::CullMode::none;
-  FrameDesc desc;
-  desc.width = kW, desc.height = kH;
-  const auto hits = record_coverage(desc, {d});
-  const auto expected = oracle_hits(d);
-  EXPECT_EQ(hits, expected);
+  const DrawInput d = uncull_draw(clip, indices);
+  EXPECT_EQ(record_coverage(frame_desc(), {d}), oracle_hits(d));
 }
 
 // Huge but finite coordinates are a real (screen-covering) triangle: clipped, drawn like the oracle.
@@ -112,13 +121,8 @@ TEST(RasterDegenerate, HugeFiniteCoordinatesMatchTheOracle) {
   const std::vector<glm::vec4> clip = {{3e38f, 3e38f, 0, 1}, {-3e38f, 3e38f, 0, 1}, {3e38f, -3e38f, 0, 1e-38f},
                                        {-0.8f, -0.7f, 0.5f, 1}, {0.9f, -0.6f, 0.5f, 1}, {0.1f, 0.9f, 0.5f, 1}};
   const std::vector<uint32_t> indices = {0, 1, 2, 3, 4, 5};
-  DrawInput d;
-  d.positions = clip, d.indices = indices, d.cull = raster::CullMode::none;
-  FrameDesc desc;
-  desc.width = kW, desc.height = kH;
-  const auto hits = record_coverage(desc, {d});
-  const auto expected = oracle_hits(d);
-  EXPECT_EQ(hits, expected);
+  const DrawInput d = uncull_draw(clip, indices);
+  EXPECT_EQ(record_coverage(frame_desc(), {d}), oracle_hits(d));
   std::vector<OracleSample> huge;
   oracle_rasterize_triangle(d, 0, {kW, kH, true}, huge);
   EXPECT_GT(huge.size(), 1000u);  // the huge one really reaches the screen
