@@ -32,18 +32,19 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   }
   if (num_visible == 0) return;
   std::vector<uint32_t>& group_start = w.group_count;
+  const int32_t* order = visible.data();  // the visible samples grouped by draw
   const uint32_t num_groups = draw_last - draw_first + 1;
   if (num_groups > 1) {
     group_start.assign(num_groups + 1, 0);
     for (int i = 0; i < num_visible; ++i) ++group_start[frame.slot_draw[w.slot[visible[i]]] - draw_first + 1];
     for (uint32_t g = 0; g < num_groups; ++g) group_start[g + 1] += group_start[g];
-    // Sorted into the upper half of `visible`, then copied down.
+    // Sorted into the upper half of `visible`.
     int32_t* sorted = visible.data() + kTileSamples + 8;
     std::vector<uint32_t>& fill = w.group_fill;
     fill.assign(group_start.begin(), group_start.end() - 1);
     for (int i = 0; i < num_visible; ++i)
       sorted[fill[frame.slot_draw[w.slot[visible[i]]] - draw_first]++] = visible[i];
-    std::copy(sorted, sorted + num_visible, visible.begin());
+    order = sorted;
   } else {
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
@@ -65,11 +66,11 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
       // batch after next while this one is shaded.
       for (int k = i + kPrefetchAhead; k < std::min(i + kPrefetchAhead + 8, end); ++k) {
         const char* record = reinterpret_cast<const char*>(
-            frame.planes.data() + static_cast<std::size_t>(w.slot[visible[k]]) * stride);
+            frame.planes.data() + static_cast<std::size_t>(w.slot[order[k]]) * stride);
         for (int at = 0; at < record_bytes + 63; at += 64)
           __builtin_prefetch(record + std::min(at, record_bytes - 1));
       }
-      const int32_t* index_lanes = &visible[i];
+      const int32_t* index_lanes = order + i;
       // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
       const I8 sample = select(M8::first(n), I8::loadu(index_lanes), I8(index_lanes[0]));
       const I8 slot = gather(w.slot, sample);
