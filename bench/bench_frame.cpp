@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
         for (const char* cosn : {"exact", "auto"})
           add({scene, w, h, 4, 32.0f, ShadingModel::blinn, cosn});
     // The auto-vs-exact comparison of the shading stage (issue 5): scene drawn again each time.
-    // schlick (about 1.3 ns per eight lanes, the cheapest method) shows the floor: the shading
+    // schlick (about 1 ns per eight lanes, the cheapest method) shows the floor: the shading
     // stage without the cost of cos^n, which no method can go below.
     for (const char* scene : {"default", "large"})
       for (int lights : {1, 4})
