@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 namespace specula::raster {
 
@@ -21,61 +22,65 @@ int exact_code(float x) {
 }
 
 constexpr uint32_t kOneBits = 0x3f800000u;  // 1.0f
-constexpr int kCoarseShift = 16;
+constexpr int kBucketShift = 16;
+constexpr int32_t kNoSplit = 0xffff;  // no low 16 bits are > this: the bucket has one code
 
-constexpr int kBuckets = (kOneBits >> kCoarseShift) + 1;
-
-struct Tables {
-  // threshold[k]: smallest positive float whose code is >= k; from [256] on +inf, so that the
-  // lane loop's fix-up steps stay inside the table even for x = +inf.
-  float threshold[256 + 8];
-  int32_t coarse[kBuckets];  // code of the smallest float in each bucket (int32: gathered)
-  int max_steps = 0;         // most codes any bucket spans beyond its first
-  Tables() {
-    threshold[0] = 0.0f;
+struct Table {
+  std::vector<int32_t> entry;
+  int32_t first_bucket = 0;  // bucket of entry 0 (entry 1 is the bucket of the first code-1 float)
+  Table() {
+    // threshold[k]: bits of the smallest positive float whose code is >= k (codes are monotone
+    // in x, and so in the bit pattern of positive floats); threshold[256] past 1.0.
+    uint32_t threshold[257];
+    threshold[0] = 0;
     for (int k = 1; k < 256; ++k) {
-      // Codes are monotone in x, and so in the bit pattern of positive floats.
       uint32_t lo = 0, hi = kOneBits;  // code(lo) < k <= code(hi)
       while (hi - lo > 1) {
         const uint32_t mid = lo + (hi - lo) / 2;
         (exact_code(std::bit_cast<float>(mid)) >= k ? hi : lo) = mid;
       }
-      threshold[k] = std::bit_cast<float>(hi);
+      threshold[k] = hi;
     }
-    for (int k = 256; k < 256 + 8; ++k) threshold[k] = INFINITY;
-    for (uint32_t b = 0; b < kBuckets; ++b) {
-      coarse[b] = exact_code(std::bit_cast<float>(b << kCoarseShift));
-      const uint32_t last = std::min(((b + 1) << kCoarseShift) - 1, kOneBits);
-      max_steps = std::max(max_steps, exact_code(std::bit_cast<float>(last)) - coarse[b]);
+    threshold[256] = UINT32_MAX;
+    const uint32_t first = threshold[1] >> kBucketShift, last = kOneBits >> kBucketShift;
+    first_bucket = static_cast<int32_t>(first) - 1;
+    entry.push_back(kNoSplit);  // code 0: every float below bucket `first` is below threshold[1]
+    int code = 0;
+    for (uint32_t b = first; b <= last; ++b) {
+      const uint32_t start = b << kBucketShift, end = start + (1u << kBucketShift);  // [start, end)
+      while (threshold[code + 1] <= start) ++code;
+      int32_t split = kNoSplit;
+      if (threshold[code + 1] < end) {
+        split = static_cast<int32_t>(threshold[code + 1] - start) - 1;  // >= 0: past `start`
+        if (threshold[code + 2] < end) std::abort();  // two boundaries in one bucket: cannot happen
+      }
+      entry.push_back(code << 16 | split);
     }
-    if (max_steps > 7) std::abort();  // cannot happen with 7 mantissa bits per bucket (<= 1 step)
+    if (entry.back() >> 16 != 255) std::abort();  // 1.0's bucket: code 255 throughout
   }
 };
 
-const Tables& tables() {
-  static const Tables t;
+const Table& table() {
+  static const Table t;
   return t;
 }
 
 }  // namespace
 
-uint8_t encode_srgb8(float x) {
-  if (!(x > 0.0f)) return 0;  // also NaN
-  if (x >= 1.0f) return 255;
-  const Tables& t = tables();
-  int k = t.coarse[std::bit_cast<uint32_t>(x) >> kCoarseShift];
-  while (x >= t.threshold[k + 1]) ++k;
-  return static_cast<uint8_t>(k);
+Srgb8Encoder::Srgb8Encoder()
+    : entry_(table().entry.data()),
+      first_bucket_(table().first_bucket),
+      last_entry_(static_cast<int32_t>(table().entry.size()) - 1) {}
+
+uint8_t Srgb8Encoder::operator()(float x) const {
+  const uint32_t bits = std::bit_cast<uint32_t>(x > 0.0f ? x : 0.0f);  // NaN -> 0, like the lanes
+  const int32_t bucket = std::clamp(static_cast<int32_t>(bits >> 16) - first_bucket_, 0, last_entry_);
+  const int32_t e = entry_[bucket];
+  return static_cast<uint8_t>((e >> 16) + (static_cast<int32_t>(bits & 0xffff) > (e & 0xffff)));
 }
 
-I8 encode_srgb8(F8 x) {
-  const Tables& t = tables();
-  const M8 positive = x > F8(0.0f), at_least_one = x >= F8(1.0f);  // NaN: neither
-  const I8 bucket = min(srl(as_int(x), kCoarseShift), I8(kBuckets - 1));
-  I8 k = gather(t.coarse, bucket);
-  for (int step = 0; step < t.max_steps; ++step)
-    k = k - to_i8(x >= gather(t.threshold, k + I8(1)));  // the mask is -1 where true
-  return select(positive, select(at_least_one, I8(255), k), I8(0));
-}
+uint8_t encode_srgb8(float x) { return Srgb8Encoder()(x); }
+
+I8 encode_srgb8(F8 x) { return Srgb8Encoder()(x); }
 
 }  // namespace specula::raster

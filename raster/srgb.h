@@ -2,9 +2,15 @@
 // floor(255 * srgb(x) + 1/2) with srgb(x) = 12.92 x (x <= 0.0031308), 1.055 x^(1/2.4) - 0.055
 // evaluated in double, for every float x (NaN and x <= 0 give 0, x >= 1 gives 255).
 // Source: IEC 61966-2-1:1999 (sRGB transfer function).
-// How: 256 thresholds (the smallest float of each code, found by bisection over float bit
-// patterns against the double formula) and a coarse table indexed by the top 16 bits of the float,
-// which lands at most a couple of codes below the answer; a short compare loop finishes.
+// How: one 32-bit entry per bucket of floats sharing their top 16 bits (sign, exponent, 7
+// mantissa bits), from the bucket of the smallest float with code 1 up to 1.0 (about 1600
+// entries, 6.5 KB: stays in L1). A bucket spans at most one code boundary (the steepest the curve
+// gets is 0.61 codes per bucket, at x = 1; the table build checks it), so an entry holds the
+// code at the bucket's start and the low 16 bits of the first float of the next code:
+//     code = entry.code + (low 16 bits of x > entry.split)
+// One lookup per lane and integer compares, no float round trip and no search loop. The
+// boundaries themselves are found by bisection over float bit patterns against the double
+// formula.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +21,28 @@ namespace specula::raster {
 
 // The double-precision sRGB transfer function (the definition the table reproduces).
 double srgb_from_linear(double x);
+
+// The table, for encoding inlined into a loop (tile_resolve.cpp): take it once, outside the loop.
+class Srgb8Encoder {
+ public:
+  Srgb8Encoder();  // the shared table, built on first use (thread safe)
+
+  // Codes 0..255 in int32 lanes, bit-identical to encode_srgb8(float) lane by lane.
+  I8 operator()(F8 linear) const {
+    // max(x, 0): NaN, -0 and negatives become +0 (lanes.h: max returns b on NaN).
+    const I8 bits = as_int(max(linear, F8(0.0f)));
+    const I8 bucket = min(max(srl(bits, 16) - I8(first_bucket_), I8(0)), I8(last_entry_));
+    const I8 entry = gather(entry_, bucket);
+    // to_i8 is -1 where the low bits lie past the split.
+    return srl(entry, 16) - to_i8((bits & I8(0xffff)) > (entry & I8(0xffff)));
+  }
+  uint8_t operator()(float linear) const;
+
+ private:
+  const int32_t* entry_;  // code << 16 | split; entry 0 holds every float below the first bucket
+  int32_t first_bucket_;  // top 16 bits of the floats of entry 1, minus 1
+  int32_t last_entry_;    // the entry of 1.0 and everything above: code 255
+};
 
 uint8_t encode_srgb8(float linear);
 

@@ -22,10 +22,11 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
   const F8 inv_count(1.0f / static_cast<float>(s * s));
   auto* base = static_cast<unsigned char*>(target.pixels);
   const bool rgba8 = target.format == Target::Format::rgba8_srgb;
+  const Srgb8Encoder srgb8;
   alignas(32) int32_t background8[8];
   {
     const I8 a = to_int_nearest(F8(std::clamp(bg.a, 0.0f, 1.0f)) * F8(255.0f));
-    (encode_srgb8(F8(bg.r)) | (encode_srgb8(F8(bg.g)) << 8) | (encode_srgb8(F8(bg.b)) << 16) | (a << 24))
+    (srgb8(F8(bg.r)) | (srgb8(F8(bg.g)) << 8) | (srgb8(F8(bg.b)) << 16) | (a << 24))
         .store(background8);
   }
 
@@ -61,8 +62,8 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       }
       if (rgba8) {
         const I8 alpha = to_int_nearest(min(max(rgba[3], F8(0.0f)), F8(1.0f)) * F8(255.0f));
-        const I8 packed = encode_srgb8(rgba[0]) | (encode_srgb8(rgba[1]) << 8) |
-                          (encode_srgb8(rgba[2]) << 16) | (alpha << 24);
+        const I8 packed = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) |
+                          (srgb8(rgba[2]) << 16) | (alpha << 24);
         alignas(32) int32_t out[8];
         packed.store(out);
         std::memcpy(row + 4 * static_cast<std::size_t>(px), out, 4 * static_cast<std::size_t>(n));

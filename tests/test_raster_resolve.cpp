@@ -51,6 +51,45 @@ TEST(RasterResolve, SrgbTableIsExactOnEveryCodeBoundaryAndASweep) {
   EXPECT_EQ(encode_srgb8(0.5f), 188);  // 255 * 0.735357 = 187.52: the well-known value
 }
 
+// Every float from well below the first code boundary (1.5e-4; the 90 % of [0, 1]'s floats
+// under it are in the coarse sweep) to 1 through the eight-lane encoder, against codes counted
+// from boundaries this test finds itself by bisection against exact(); then a coarse sweep of
+// all bit patterns (zero, subnormals, negatives, NaNs, infinities, above 1), lanes and scalar.
+TEST(RasterResolve, SrgbLanesAreExactOnEveryFloatInTheUnitInterval) {
+  uint32_t boundary[257];  // bits of the smallest float with code >= k; [256] past 1.0
+  boundary[0] = 0, boundary[256] = UINT32_MAX;
+  for (int k = 1; k < 256; ++k) {
+    uint32_t lo = 0, hi = 0x3f800000u;
+    while (hi - lo > 1) {
+      const uint32_t mid = lo + (hi - lo) / 2;
+      (exact(std::bit_cast<float>(mid)) >= k ? hi : lo) = mid;
+    }
+    boundary[k] = hi;
+  }
+  const raster::Srgb8Encoder srgb8;
+  alignas(32) int32_t bits[8], codes[8];
+  int code = 0;
+  uint64_t wrong = 0;
+  for (uint32_t b = (boundary[1] - (1u << 20)) & ~7u; b <= 0x3f800000u; b += 8) {
+    for (int i = 0; i < 8; ++i) bits[i] = static_cast<int32_t>(b + i);
+    srgb8(as_float(I8::load(bits))).store(codes);
+    for (int i = 0; i < 8; ++i) {
+      while (b + i >= boundary[code + 1]) ++code;
+      wrong += codes[i] != (b + i < 0x3f800000u ? code : 255);
+    }
+  }
+  EXPECT_EQ(wrong, 0u);
+  for (uint64_t b = 0; b <= UINT32_MAX; b += 4099 * 8) {
+    for (int i = 0; i < 8; ++i) bits[i] = static_cast<int32_t>(b + 509 * i);
+    srgb8(as_float(I8::load(bits))).store(codes);
+    for (int i = 0; i < 8; ++i) {
+      const float x = std::bit_cast<float>(bits[i]);
+      ASSERT_EQ(codes[i], exact(x)) << x;
+      ASSERT_EQ(srgb8(x), exact(x)) << x;
+    }
+  }
+}
+
 struct ConstantShader {
   void shade(const raster::PixelBatch&, F8 rgb[3]) const {
     rgb[0] = F8(1.0f), rgb[1] = F8(0.5f), rgb[2] = F8(0.25f);
