@@ -58,6 +58,10 @@ struct Frame::State {
   UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
   // Per tile (row-major): copies of the set-up triangles that touch it, in submission order.
   std::vector<std::vector<RasterTriangle>> bins;
+  // What the other passes read of a bin (its layout is the raster pass's business).
+  bool bin_empty(int tile) const { return bins[tile].empty(); }
+  uint32_t bin_first_slot(int tile) const { return bins[tile].front().slot; }  // bin not empty
+  uint32_t bin_last_slot(int tile) const { return bins[tile].back().slot; }
   FrameStats stats;
   PrepareScratch scratch;
 };

@@ -14,10 +14,10 @@ namespace specula::raster {
 
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& w) {
-  const std::vector<RasterTriangle>& bin = frame.bins[tile];
-  if (bin.empty()) return;
+  if (frame.bin_empty(tile)) return;
   const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
-  const uint32_t draw_first = frame.slot_draw[bin.front().slot], draw_last = frame.slot_draw[bin.back().slot];
+  const uint32_t draw_first = frame.slot_draw[frame.bin_first_slot(tile)],
+                 draw_last = frame.slot_draw[frame.bin_last_slot(tile)];
 
   // Visible samples, row-major within each draw.
   std::vector<int32_t>& visible = w.visible;
