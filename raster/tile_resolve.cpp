@@ -64,9 +64,14 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
         const I8 alpha = to_int_nearest(min(max(rgba[3], F8(0.0f)), F8(1.0f)) * F8(255.0f));
         const I8 packed = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) |
                           (srgb8(rgba[2]) << 16) | (alpha << 24);
-        alignas(32) int32_t out[8];
-        packed.store(out);
-        std::memcpy(row + 4 * static_cast<std::size_t>(px), out, 4 * static_cast<std::size_t>(n));
+        unsigned char* out = row + 4 * static_cast<std::size_t>(px);
+        if (n == 8) {
+          packed.storeu(reinterpret_cast<int32_t*>(out));
+        } else {  // the image's last pixels of the row: no store past them
+          alignas(32) int32_t lanes[8];
+          packed.store(lanes);
+          std::memcpy(out, lanes, 4 * static_cast<std::size_t>(n));
+        }
       } else {
         alignas(32) float c[4][8];
         for (int k = 0; k < 4; ++k) rgba[k].store(c[k]);

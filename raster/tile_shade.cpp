@@ -38,14 +38,28 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   int32_t* sample = visible.data();
   int32_t* slot = sample + kListSize;
   int num_visible = 0;
-  for (int i = 0; i < kTileSamples; ++i) {
-    const int32_t t = w.slot[i];
-    sample[num_visible] = i;
-    slot[num_visible] = t;
+  auto prefetch_record = [&](int32_t t) {
     const uintptr_t record = planes_at + static_cast<uintptr_t>(static_cast<intptr_t>(t) * record_bytes);
     __builtin_prefetch(reinterpret_cast<const void*>(record));
     __builtin_prefetch(reinterpret_cast<const void*>(record + record_last));
-    num_visible += t != kNoTriangle;
+  };
+  for (int i = 0; i < kTileSamples; i += 8) {
+    const I8 slots = I8::load(&w.slot[i]);
+    const int32_t first = w.slot[i];
+    if (all(slots == I8(first)) && first != kNoTriangle) {  // eight samples of one triangle
+      (I8::step() + I8(i)).storeu(&sample[num_visible]);
+      slots.storeu(&slot[num_visible]);
+      prefetch_record(first);
+      num_visible += 8;
+      continue;
+    }
+    for (int k = i; k < i + 8; ++k) {
+      const int32_t t = w.slot[k];
+      sample[num_visible] = k;
+      slot[num_visible] = t;
+      prefetch_record(t);
+      num_visible += t != kNoTriangle;
+    }
   }
   if (num_visible == 0) return;
   std::vector<uint32_t>& group_start = w.group_count;
