@@ -29,9 +29,10 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
 
   // Visible samples, row-major, and their slots: `sample` and `slot` (+ sorted copies of both
   // when the tile has several draws), branch-free (a bit loop mispredicts once per 8 samples).
-  // Every sample's plane record is prefetched here, so that the fetches of the whole tile overlap
-  // instead of each batch waiting for its own (the records are scattered over the frame; most of
-  // these prefetches hit lines already asked for and cost a load slot).
+  // The plane record of every sample (once for eight samples of one triangle) is prefetched
+  // here, so that the record fetches of the whole tile overlap instead of each batch waiting for
+  // its own (the records are scattered over the frame; most of these prefetches hit lines already
+  // asked for and cost a load slot).
   std::vector<int32_t>& visible = w.visible;
   constexpr int kListSize = kTileSamples + 8;
   visible.resize(4 * kListSize);
