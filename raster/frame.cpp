@@ -78,6 +78,7 @@ void Frame::reset() {
   s.draws.clear();
   s.slot_draw.clear();
   s.planes.clear();
+  s.triangles.clear();
   for (auto& bin : s.bins) bin.clear();
   s.stats = FrameStats{};
 }
@@ -115,6 +116,7 @@ void Frame::prepare() {
     std::size_t total = s.slot_draw.size();
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
     s.slot_draw.reserve(total);
+    s.triangles.reserve(total);
     s.planes.reserve(total * static_cast<std::size_t>(stride));
   }
 
@@ -216,15 +218,17 @@ void Frame::prepare() {
         }
         ++s.stats.triangles_rasterized;
         RasterTriangle& t = scratch.triangles[slot];
-        t.slot = static_cast<uint32_t>(s.slot_draw.size());
+        const uint32_t frame_slot = static_cast<uint32_t>(s.slot_draw.size());
+        t.slot = frame_slot;
         s.slot_draw.push_back(draw_index);
+        s.triangles.push_back(t);
         const float* planes = &scratch.planes[static_cast<std::size_t>(slot) * stride];
         s.planes.insert(s.planes.end(), planes, planes + stride);
         if (t.y_begin >= t.y_end) continue;
         const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
         const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
         for (int ty = ty0; ty <= ty1; ++ty)
-          for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(t);
+          for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(frame_slot);
       }
     }
   }

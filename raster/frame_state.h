@@ -56,12 +56,14 @@ struct Frame::State {
   // triangle); culled triangles take no slot.
   std::vector<uint32_t> slot_draw;    // draw index per slot
   UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
-  // Per tile (row-major): copies of the set-up triangles that touch it, in submission order.
-  std::vector<std::vector<RasterTriangle>> bins;
+  UninitializedVector<RasterTriangle> triangles;  // by slot
+  // Per tile (row-major): the slots of the triangles that touch it, in submission order (4 bytes
+  // an entry: appending 64-byte copies to ~500 bins missed the cache on nearly every append).
+  std::vector<std::vector<uint32_t>> bins;
   // What the other passes read of a bin (its layout is the raster pass's business).
   bool bin_empty(int tile) const { return bins[tile].empty(); }
-  uint32_t bin_first_slot(int tile) const { return bins[tile].front().slot; }  // bin not empty
-  uint32_t bin_last_slot(int tile) const { return bins[tile].back().slot; }
+  uint32_t bin_first_slot(int tile) const { return bins[tile].front(); }  // bin not empty
+  uint32_t bin_last_slot(int tile) const { return bins[tile].back(); }
   FrameStats stats;
   PrepareScratch scratch;
 };

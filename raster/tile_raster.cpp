@@ -62,9 +62,14 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   const float ssaa = static_cast<float>(frame.desc.ssaa);
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
 
-  // The tile's own copies of its triangles, read in sequence (a shared array indexed per tile
-  // was latency bound: scattered reads and TLB misses).
-  for (const RasterTriangle& t : frame.bins[tile]) {
+  // The bin holds slots into the frame's triangle array: the reads are scattered, so each record
+  // is prefetched kPrefetch triangles ahead.
+  constexpr std::size_t kPrefetch = 16;
+  const std::vector<uint32_t>& bin = frame.bins[tile];
+  const RasterTriangle* triangles = frame.triangles.data();
+  for (std::size_t i = 0; i < bin.size(); ++i) {
+    if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);
+    const RasterTriangle& t = triangles[bin[i]];
     const uint32_t slot = t.slot;
     const int y_first = std::max<int>(t.y_begin, ty0), y_last = std::min<int>(t.y_end, ty1);
     if (y_first >= y_last) continue;
