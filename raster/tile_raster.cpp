@@ -90,7 +90,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       const F8 z = fma(zx, dx, z_row);
       float* depth = &w.depth[row + x];
       int32_t* ids = &w.slot[row + x];
-      const F8 old = F8::loadu(depth);
+      const F8 old = F8::load(depth);
       M8 pass = in & (z >= old);
       // No early out unless a shader call can be saved: the pass mask is data dependent and a
       // branch on it mispredicts more than the stores below cost.
@@ -104,10 +104,10 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         if (none(pass)) return;
       }
       passed -= to_i8(pass);  // -1 in passing lanes
-      // Full-width read-modify-write: lanes outside `in` keep their values (the buffer has 8
-      // samples of padding after the last row).
-      select(pass, z, old).storeu(depth);
-      select(pass, slot8, I8::loadu(ids)).storeu(ids);
+      // Aligned full-width read-modify-write: lanes outside `in` keep their values (blocks start
+      // at multiples of 8 samples in a 64-sample tile row, so they never cross a row).
+      select(pass, z, old).store(depth);
+      select(pass, slot8, I8::load(ids)).store(ids);
     };
     auto z_of_row = [&](int y) {
       const float dy = (static_cast<float>(y) + 0.5f) - y0;
@@ -126,15 +126,19 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
         e_step_x[k] = I8(8 * 256 * edges.a[k]);
         e_step_y[k] = I8(256 * edges.b[k]);
       }
-      const I8 x_end8(x_max);
+      // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
+      // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them.
+      const bool cut_right = x_max == tx1;
+      const I8 x_end8(cut_right ? x_max : std::numeric_limits<int32_t>::max());
       for (int y = y_first; y < y_last; ++y) {
         I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
         const F8 z_row = z_of_row(y);
         const int row = (y - ty0) * kTileSize - tx0;
         F8 cx = centres(x_first);
-        for (int x = x_first; x < x_max; x += 8, cx += F8(8.0f)) {
-          // Covered: every E >= 0 (sign bits clear), and the sample is left of the tile's end.
-          const M8 in = ((e0 | e1 | e2) > I8(-1)) & ((I8(x) + I8::step()) < x_end8);
+        I8 lane = I8(x_first) + I8::step();
+        for (int x = x_first; x < x_max; x += 8, cx += F8(8.0f), lane += I8(8)) {
+          // Covered: every E >= 0 (sign bits clear), and the sample is left of the cut.
+          const M8 in = ((e0 | e1 | e2) > I8(-1)) & (lane < x_end8);
           write8(x, cx, y, row, z_row, in);
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
         }
@@ -170,9 +174,16 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
       if (xl >= xr) continue;
       const F8 z_row = z_of_row(y);
       const int row = (y - ty0) * kTileSize - tx0;
-      F8 cx = centres(static_cast<int>(xl));
-      for (int x = static_cast<int>(xl); x < xr; x += 8, cx += F8(8.0f))
-        write8(x, cx, y, row, z_row, M8::first(static_cast<int>(xr) - x));
+      // Blocks aligned to 8 samples (aligned loads and stores, no cache-line splits): a masked
+      // first block, unmasked full blocks, a masked last one.
+      const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
+      int x = x_left & ~7;
+      F8 cx = centres(x);
+      const M8 left = andnot(M8::first(x_right - x), M8::first(x_left - x));
+      write8(x, cx, y, row, z_row, left);
+      for (x += 8, cx += F8(8.0f); x + 8 <= x_right; x += 8, cx += F8(8.0f))
+        write8(x, cx, y, row, z_row, M8(true));
+      if (x < x_right) write8(x, cx, y, row, z_row, M8::first(x_right - x));
     }
   }
   alignas(32) int32_t lanes[8];
