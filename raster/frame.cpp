@@ -227,8 +227,24 @@ void Frame::prepare() {
         if (t.y_begin >= t.y_end) continue;
         const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
         const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
-        for (int ty = ty0; ty <= ty1; ++ty)
-          for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(frame_slot);
+        if (tx0 == tx1 && ty0 == ty1) {
+          s.bins[static_cast<std::size_t>(ty0) * s.tiles_x + tx0].push_back(frame_slot);
+          continue;
+        }
+        // Several tiles: only those with a sample centre on the inner side of all three edges
+        // (the box test is exact, so no tile that the triangle covers a sample of is left out).
+        const EdgeEquations edges = edge_equations(t);
+        for (int ty = ty0; ty <= ty1; ++ty) {
+          const int y0 = std::max<int>(t.y_begin, ty * kTileSize);
+          const int y1 = std::min<int>(t.y_end, (ty + 1) * kTileSize);
+          for (int tx = tx0; tx <= tx1; ++tx) {
+            const int x0 = std::max<int>(t.x_begin, tx * kTileSize);
+            const int x1 = std::min<int>(t.x_end, (tx + 1) * kTileSize);
+            bool outside = false;
+            for (int k = 0; k < 3; ++k) outside |= edge_range(edges, k, x0, x1, y0, y1).max < 0;
+            if (!outside) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(frame_slot);
+          }
+        }
       }
     }
   }

@@ -46,20 +46,144 @@ struct EdgeWalk {
   }
 };
 
+struct TileBounds {
+  int x0, y0, x1, y1;  // samples [x0, x1) x [y0, y1)
+};
+
+// Draws one binned triangle into the tile's visibility buffer and returns its depth-test passes
+// per lane (a local count stays in a register; adding into the caller's, in memory, made each
+// block wait for the previous block's store). kDiscard: the draw's shader
+// discards (its call in the loop would make every vector value spill, so the common case is a
+// separate instance without it).
+template <bool kDiscard>
+I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileBounds& tile,
+                   const ShaderCalls& shader, TileWorker::State& w) {
+  const int tx0 = tile.x0, ty0 = tile.y0, tx1 = tile.x1;
+  const int y_first = std::max<int>(t.y_begin, ty0), y_last = std::min<int>(t.y_end, tile.y1);
+  if (y_first >= y_last) return I8(0);
+  const int x_min = std::max<int>(t.x_begin, tx0), x_max = std::min<int>(t.x_end, tx1);
+  const I8 slot8(static_cast<int32_t>(t.slot));
+  I8 passed(0);
+  const EdgeEquations edges = edge_equations(t);
+  const F8 zx(t.zx), zy(t.zy), z0(t.z0);
+  const float x0 = static_cast<float>(t.x[0]) * (1.0f / kSubpixelOne);
+  const float y0 = static_cast<float>(t.y[0]) * (1.0f / kSubpixelOne);
+  // dx = x + k + 1/2 - x0 of the 8 lanes at x, in samples: exact in float (|dx| < 2^16 with 8
+  // fraction bits), so stepping it by 8 gives the same values as computing it per sample.
+  const F8 lane_dx = to_float(I8::step()) + F8(0.5f) - F8(x0);
+  auto dx_at = [&](int x) { return F8(static_cast<float>(x)) + lane_dx; };
+  auto z_of_row = [&](int y) {
+    const float dy = (static_cast<float>(y) + 0.5f) - y0;  // exact, as dx
+    return fma(zy, F8(dy), z0);
+  };
+  // Depth test and write of the samples `in` of the 8 at (x .. x+7, y), x a multiple of 8: an
+  // aligned full-width read-modify-write (lanes outside `in` keep their values; blocks never
+  // cross a 64-sample tile row).
+  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
+    const int i = (y - ty0) * kTileSize + (x - tx0);
+    const F8 z = fma(zx, dx, z_row);
+    const F8 old = F8::load(&w.depth[i]);
+    M8 pass = in & (z >= old);
+    // No early out unless a shader call can be saved: the pass mask is data dependent and a
+    // branch on it mispredicts more than the stores below cost.
+    if constexpr (kDiscard) {
+      if (none(pass)) return;
+      interpolate(frame.planes.data(), frame.desc.num_varyings, frame.desc.needs_derivatives,
+                  static_cast<float>(frame.desc.ssaa), slot8, I8(x) + I8::step(), I8(y), w.batch);
+      w.batch.mask = pass;
+      w.batch.draw = frame.draws[t.draw].draw_id;
+      pass = andnot(pass, shader.discard(shader.shader, w.batch));
+      if (none(pass)) return;
+    }
+    passed -= to_i8(pass);  // -1 in passing lanes
+    select(pass, z, old).store(&w.depth[i]);
+    select(pass, slot8, I8::load(&w.slot[i])).store(&w.slot[i]);
+  };
+
+  if (uses_block_path(t)) {
+    // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
+    const int x_first = x_min & ~7;
+    I8 e_row[3], e_step_x[3], e_step_y[3];
+    for (int k = 0; k < 3; ++k) {
+      const int64_t e = int64_t{edges.a[k]} * (256 * int64_t{x_first} + 128) +
+                        int64_t{edges.b[k]} * (256 * int64_t{y_first} + 128) + edges.c[k];
+      assert(e >= -kBlockEdgeBound && e <= kBlockEdgeBound);
+      e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * edges.a[k]);
+      e_step_x[k] = I8(8 * 256 * edges.a[k]);
+      e_step_y[k] = I8(256 * edges.b[k]);
+    }
+    // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
+    // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them. The cut
+    // is folded into the sign test as a fourth function, x_max - 1 - x.
+    const bool cut_right = x_max == tx1;
+    const I8 cut_row = cut_right ? I8(x_max - 1 - x_first) - I8::step() : I8(0);
+    const I8 cut_step(cut_right ? 8 : 0);
+    const F8 dx_first = dx_at(x_first);
+    for (int y = y_first; y < y_last; ++y) {
+      I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
+      const F8 z_row = z_of_row(y);
+      F8 dx = dx_first;
+      for (int x = x_first; x < x_max; x += 8) {
+        // Covered: every E >= 0 and left of the cut (sign bits clear).
+        write8(x, y, dx, z_row, (e0 | e1 | e2 | cut) > I8(-1));
+        e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2], cut -= cut_step;
+        dx += F8(8.0f);
+      }
+      for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
+    }
+    return passed;
+  }
+
+  // Each edge that crosses the tile's part of the box bounds the row from the left (a > 0:
+  // x >= -q) or from the right (a < 0: x < q + 1); edges with every sample of that part on their
+  // inner side bound nothing (horizontal ones among them: setup decided their rows) and are not
+  // walked, so a tile inside the triangle costs no row set-up at all.
+  EdgeWalk left[3], right[3];
+  int num_left = 0, num_right = 0;
+  for (int k = 0; k < 3; ++k) {
+    const EdgeRange range = edge_range(edges, k, x_min, x_max, y_first, y_last);
+    if (range.max < 0) return passed;  // the tile's part of the box is outside this edge
+    if (range.min >= 0 || edges.a[k] == 0) continue;  // a == 0: its rows are y_first..y_last
+    const int64_t a = edges.a[k], b = edges.b[k];
+    const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + edges.c[k] + 128 * a;
+    (a > 0 ? left[num_left++] : right[num_right++]).start(n, 256 * b, 256 * (a > 0 ? a : -a));
+  }
+  for (int y = y_first; y < y_last; ++y) {
+    int64_t xl = x_min, xr = x_max;
+    for (int k = 0; k < num_left; ++k) {
+      xl = std::max(xl, -left[k].q);
+      left[k].next_row();
+    }
+    for (int k = 0; k < num_right; ++k) {
+      xr = std::min(xr, right[k].q + 1);
+      right[k].next_row();
+    }
+    if (xl >= xr) continue;
+    const F8 z_row = z_of_row(y);
+    // Blocks aligned to 8 samples: a masked first block, unmasked full blocks, a masked last one.
+    const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
+    int x = x_left & ~7;
+    F8 dx = dx_at(x);
+    write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
+    for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
+      write8(x, y, dx, z_row, M8(true));
+    if (x < x_right) write8(x, y, dx, z_row, M8::first(x_right - x));
+  }
+  return passed;
+}
+
 }  // namespace
 
 void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                     TileWorker::State& w) {
   const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
-  const int tx1 = std::min(tx0 + kTileSize, frame.viewport.width);
-  const int ty1 = std::min(ty0 + kTileSize, frame.viewport.height);
+  const TileBounds bounds{tx0, ty0, std::min(tx0 + kTileSize, frame.viewport.width),
+                          std::min(ty0 + kTileSize, frame.viewport.height)};
   const F8 minus_inf(-std::numeric_limits<float>::infinity());
   for (int i = 0; i < kTileSamples + 8; i += 8) {
     minus_inf.store(&w.depth[i]);
     I8(kNoTriangle).store(&w.slot[i]);
   }
-  const int nv = frame.desc.num_varyings;
-  const float ssaa = static_cast<float>(frame.desc.ssaa);
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
 
   // The bin holds slots into the frame's triangle array: the reads are scattered, so each record
@@ -70,121 +194,10 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   for (std::size_t i = 0; i < bin.size(); ++i) {
     if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);
     const RasterTriangle& t = triangles[bin[i]];
-    const uint32_t slot = t.slot;
-    const int y_first = std::max<int>(t.y_begin, ty0), y_last = std::min<int>(t.y_end, ty1);
-    if (y_first >= y_last) continue;
-    const int x_min = std::max<int>(t.x_begin, tx0), x_max = std::min<int>(t.x_end, tx1);
-    const bool discard = t.discard && shader.discard != nullptr;
-    const I8 slot8(static_cast<int32_t>(slot));
-    const EdgeEquations edges = edge_equations(t);
-    const F8 zx(t.zx), x0(static_cast<float>(t.x[0]) * (1.0f / kSubpixelOne));
-    const float y0 = static_cast<float>(t.y[0]) * (1.0f / kSubpixelOne);
-    const F8 lane_x = to_float(I8::step()) + F8(0.5f);  // lane offset + sample centre
-    // Sample centres x + k + 1/2 of the 8 lanes at x: exact in float (x < 2^14), so stepping them
-    // by 8 gives the same values as converting each x.
-    auto centres = [&](int x) { return F8(static_cast<float>(x)) + lane_x; };
-    // Depth test and write of the samples `in` of the 8 at (x .. x+7, y) with centres cx; row =
-    // tile row base - tx0.
-    auto write8 = [&](int x, F8 cx, int y, int row, F8 z_row, M8 in) {
-      const F8 dx = cx - x0;
-      const F8 z = fma(zx, dx, z_row);
-      float* depth = &w.depth[row + x];
-      int32_t* ids = &w.slot[row + x];
-      const F8 old = F8::load(depth);
-      M8 pass = in & (z >= old);
-      // No early out unless a shader call can be saved: the pass mask is data dependent and a
-      // branch on it mispredicts more than the stores below cost.
-      if (discard) {
-        if (none(pass)) return;
-        interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, slot8,
-                    I8(x) + I8::step(), I8(y), w.batch);
-        w.batch.mask = pass;
-        w.batch.draw = frame.draws[t.draw].draw_id;
-        pass = andnot(pass, shader.discard(shader.shader, w.batch));
-        if (none(pass)) return;
-      }
-      passed -= to_i8(pass);  // -1 in passing lanes
-      // Aligned full-width read-modify-write: lanes outside `in` keep their values (blocks start
-      // at multiples of 8 samples in a 64-sample tile row, so they never cross a row).
-      select(pass, z, old).store(depth);
-      select(pass, slot8, I8::load(ids)).store(ids);
-    };
-    auto z_of_row = [&](int y) {
-      const float dy = (static_cast<float>(y) + 0.5f) - y0;
-      return fma(F8(t.zy), F8(dy), F8(t.z0));
-    };
-
-    if (uses_block_path(t)) {
-      // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
-      const int x_first = x_min & ~7;
-      I8 e_row[3], e_step_x[3], e_step_y[3];
-      for (int k = 0; k < 3; ++k) {
-        const int64_t e = int64_t{edges.a[k]} * (256 * int64_t{x_first} + 128) +
-                          int64_t{edges.b[k]} * (256 * int64_t{y_first} + 128) + edges.c[k];
-        assert(e >= -kBlockEdgeBound && e <= kBlockEdgeBound);
-        e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * edges.a[k]);
-        e_step_x[k] = I8(8 * 256 * edges.a[k]);
-        e_step_y[k] = I8(256 * edges.b[k]);
-      }
-      // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
-      // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them.
-      const bool cut_right = x_max == tx1;
-      const I8 x_end8(cut_right ? x_max : std::numeric_limits<int32_t>::max());
-      for (int y = y_first; y < y_last; ++y) {
-        I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
-        const F8 z_row = z_of_row(y);
-        const int row = (y - ty0) * kTileSize - tx0;
-        F8 cx = centres(x_first);
-        I8 lane = I8(x_first) + I8::step();
-        for (int x = x_first; x < x_max; x += 8, cx += F8(8.0f), lane += I8(8)) {
-          // Covered: every E >= 0 (sign bits clear), and the sample is left of the cut.
-          const M8 in = ((e0 | e1 | e2) > I8(-1)) & (lane < x_end8);
-          write8(x, cx, y, row, z_row, in);
-          e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
-        }
-        for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
-      }
-      continue;
-    }
-
-    // Each edge bounds the row from the left (a > 0: x >= -q), from the right (a < 0: x < q + 1)
-    // or not at all (a == 0, its rows were decided in setup); masks select without branches.
-    EdgeWalk edge[3];
-    int64_t is_left[3], is_right[3];
-    for (int k = 0; k < 3; ++k) {
-      const int64_t a = edges.a[k], b = edges.b[k];
-      is_left[k] = -static_cast<int64_t>(a > 0);
-      is_right[k] = -static_cast<int64_t>(a < 0);
-      if (a == 0) {
-        edge[k].start(0, 0, 1);
-        continue;
-      }
-      const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + edges.c[k] + 128 * a;
-      edge[k].start(n, 256 * b, 256 * (a > 0 ? a : -a));
-    }
-    constexpr int64_t kFar = int64_t{1} << 40;  // beyond any sample coordinate
-    for (int y = y_first; y < y_last; ++y) {
-      int64_t xl = x_min, xr = x_max;
-      for (int k = 0; k < 3; ++k) {
-        const int64_t q = edge[k].q;
-        xl = std::max(xl, (-q & is_left[k]) | (-kFar & ~is_left[k]));
-        xr = std::min(xr, ((q + 1) & is_right[k]) | (kFar & ~is_right[k]));
-        edge[k].next_row();
-      }
-      if (xl >= xr) continue;
-      const F8 z_row = z_of_row(y);
-      const int row = (y - ty0) * kTileSize - tx0;
-      // Blocks aligned to 8 samples (aligned loads and stores, no cache-line splits): a masked
-      // first block, unmasked full blocks, a masked last one.
-      const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
-      int x = x_left & ~7;
-      F8 cx = centres(x);
-      const M8 left = andnot(M8::first(x_right - x), M8::first(x_left - x));
-      write8(x, cx, y, row, z_row, left);
-      for (x += 8, cx += F8(8.0f); x + 8 <= x_right; x += 8, cx += F8(8.0f))
-        write8(x, cx, y, row, z_row, M8(true));
-      if (x < x_right) write8(x, cx, y, row, z_row, M8::first(x_right - x));
-    }
+    if (t.discard && shader.discard != nullptr)
+      passed += draw_triangle<true>(frame, t, bounds, shader, w);
+    else
+      passed += draw_triangle<false>(frame, t, bounds, shader, w);
   }
   alignas(32) int32_t lanes[8];
   passed.store(lanes);

@@ -58,6 +58,21 @@ inline EdgeEquations edge_equations(const RasterTriangle& t) {
   return e;
 }
 
+// The least and greatest value of edge k's E over the sample centres of the box [x0, x1) x
+// [y0, y1) (samples, non-empty): at opposite corners, exact in int64. max < 0: no sample of the
+// box is on the inner side of the edge; min >= 0: every one is.
+struct EdgeRange {
+  int64_t min, max;
+};
+inline EdgeRange edge_range(const EdgeEquations& e, int k, int x0, int x1, int y0, int y1) {
+  const int64_t a = e.a[k], b = e.b[k];
+  const int64_t xl = 256 * int64_t{x0} + 128, xh = 256 * int64_t{x1 - 1} + 128;
+  const int64_t yl = 256 * int64_t{y0} + 128, yh = 256 * int64_t{y1 - 1} + 128;
+  const int64_t ax_lo = a * (a > 0 ? xl : xh), ax_hi = a * (a > 0 ? xh : xl);
+  const int64_t by_lo = b * (b > 0 ? yl : yh), by_hi = b * (b > 0 ? yh : yl);
+  return {e.c[k] + ax_lo + by_lo, e.c[k] + ax_hi + by_hi};
+}
+
 // Per triangle, the float planes the shading pass gathers (kPlaneStride(nv) floats):
 //   [0] x0 [1] y0 [2] front (1 or 0) [3..5] depth plane [6..8] 1/w plane, then for each varying
 //   (a/w at vertex 0, d/dx, d/dy); x, y in samples.

@@ -232,6 +232,57 @@ TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
   }
 }
 
+// Binning keeps a triangle only in the tiles where its exact edge functions admit a sample, and
+// the span walk drops the edges that every sample of the tile's part satisfies (a tile inside the
+// triangle walks none): triangles with a vertex at or next to a tile corner, on sample centres
+// and corners, so that a neighbouring tile gets a single sample (or a sample exactly on an edge,
+// E = 0), and large ones with edges along tile borders that cover whole tiles.
+TEST(RasterCoverage, TileCornerTrianglesMatchOracle) {
+  std::mt19937 rng(4711);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<glm::vec4> positions;
+  const double offsets[] = {-1.0, -0.5, 0.0, 0.5, 1.0};
+  for (int i = 0; i < 1200; ++i) {
+    const double cx = 64.0 * (1 + static_cast<int>(u(rng) * 3)), cy = 64.0;
+    const double x0 = cx + offsets[i % 5], y0 = cy + offsets[(i / 5) % 5];
+    // Half-sample grid: edges through sample centres. Every third triangle is large (span walk).
+    const double len = i % 3 == 0 ? 70 + 200 * u(rng) : 2 + 60 * u(rng);
+    auto grid = [](double v) { return std::round(v * 2.0) / 2.0; };
+    const double a = 6.2832 * u(rng), b = a + 0.3 + 2.5 * u(rng);
+    double sx[3] = {x0, grid(x0 + len * std::cos(a)), grid(x0 + len * std::cos(b))};
+    double sy[3] = {y0, grid(y0 + len * std::sin(a)), grid(y0 + len * std::sin(b))};
+    if (i % 7 == 0) {  // axis-aligned along the tile borders' sample centres: whole tiles inside
+      sx[1] = x0 + (u(rng) < 0.5 ? -1 : 1) * grid(len), sy[1] = y0;
+      sx[2] = x0, sy[2] = y0 + (u(rng) < 0.5 ? -1 : 1) * grid(len);
+    }
+    for (int k = 0; k < 3; ++k) positions.push_back(from_screen(sx[k], sy[k], 0.0, 1.0));
+  }
+  std::vector<uint32_t> indices(positions.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<uint32_t>(k);
+  std::vector<DrawInput> draws;
+  for (std::size_t t = 0; t < positions.size() / 3; ++t) {
+    DrawInput d;
+    d.positions = std::span<const glm::vec4>(positions).subspan(3 * t, 3);
+    d.indices = std::span<const uint32_t>(indices).subspan(0, 3);
+    d.cull = CullMode::none;
+    d.draw_id = static_cast<uint32_t>(t);
+    draws.push_back(d);
+  }
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH;
+  const auto fast = record_coverage(desc, draws);
+  std::vector<std::pair<uint32_t, uint32_t>> oracle;
+  for (const DrawInput& d : draws)
+    for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true}))
+      oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * kW + s.x)});
+  std::sort(oracle.begin(), oracle.end());
+  EXPECT_GT(oracle.size(), 200000u);
+  ASSERT_EQ(fast.size(), oracle.size());
+  for (std::size_t k = 0; k < fast.size(); ++k)
+    ASSERT_EQ(fast[k], oracle[k]) << "hit " << k << ": triangle " << fast[k].first << " sample "
+                                  << fast[k].second % kW << "," << fast[k].second / kW;
+}
+
 // The visibility-buffer path (no discard) covers the same samples as the oracle's union.
 TEST(RasterCoverage, VisibilityPathCoversOracleUnion) {
   std::mt19937 rng(777);
