@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -80,6 +82,32 @@ TEST(CosnContract, ResultsStayAtMostOneOnEveryFloatJustBelowOne) {
       EXPECT_LE(worst, 1.0f) << m->name << " n = " << n;
     }
   }
+}
+
+TEST(CosnContract, ResultsNearTheFlushThresholdAreZeroOrAtLeastTwoToTheMinus24) {
+  // Every float x around the true threshold (2^-24)^(1/n), where x^n passes 2^-24: results
+  // there are 0 or >= 2^-24 (exp2-poly's short path keeps results only from a threshold x0 it
+  // chooses so that no kept result falls below 2^-24) and within the method's bound.
+  ScopedFlushDenormals ieee(false);
+  const double exponents[] = {0.25, 0.7, 1.0, 3.3, 32.0, 1000.0, 10000.0};
+  for (const Method* m : all_methods())
+    for (double n : exponents) {
+      const Prepared p = prepare(*m, n);
+      const double threshold = std::pow(0x1p-24, 1.0 / n);
+      // x^n from about 2^-24 / 1.02 to 2^-24 * 1.02, in at most ~4000 steps of whole floats.
+      const float lo = static_cast<float>(threshold * (1.0 - 0.02 / std::max(n, 1.0)));
+      const float hi = static_cast<float>(threshold * (1.0 + 0.02 / std::max(n, 1.0)));
+      const double floats = static_cast<double>(std::bit_cast<int32_t>(hi) - std::bit_cast<int32_t>(lo));
+      const int32_t step = std::max(1, static_cast<int>(floats / 4000.0));
+      for (int32_t b = std::bit_cast<int32_t>(lo); b <= std::bit_cast<int32_t>(hi); b += step) {
+        const float x = std::bit_cast<float>(b);
+        const float y = eval(p, F8(x))[0];
+        const double exact = std::pow(static_cast<double>(x), n);
+        ASSERT_TRUE(y == 0.0f || y >= 0x1p-24f)
+            << m->name << " n=" << n << " x=" << x << " -> " << y << " (exact " << exact << ")";
+        ASSERT_LE(std::fabs(y - exact), p.bound) << m->name << " n=" << n << " x=" << x;
+      }
+    }
 }
 
 TEST(CosnContract, ExponentIsClampedToTenThousand) {

@@ -5,18 +5,20 @@
 // Formula: 2^(n*(e + r*Q(r))) with r = m - 1, 2^f = P(f) = 1 + f R(f); degrees (Q, P): fast
 // (2, 3), mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy,
 // 2017), coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
-// Cost (n >= 1/4, the short path below): deg Q + deg P + 2 fma/mul plus 13 other lane ops
-// (mid: 24 in all); ~3.3-4 ns per eight lanes through the span entry on the reference machine,
-// ~9-10x faster than SLEEF powf8_u10 for mid (README "cos^n methods").
+// Cost (n >= 1/4, the short path below): deg Q + deg P + 2 fma/mul plus 12 other lane ops
+// (mid: 23 in all); README "cos^n methods" has the measured ns per eight lanes against SLEEF
+// powf8_u10 and libmvec.
 // Certified bound (every n in [0, 10000]; n-independent): fast 1.010e-3, mid 8.82e-5,
 // precise 4.37e-7 (pow_exp2_log2_bound_weighted).  Measured max abs error, n in {0.5 .. 1000}
 // (specula cosn accuracy): fast 4.2e-4 (n = 0.5) .. 9.7e-4 (n = 8) .. 4.2e-4 (n = 1000);
 // mid 7.1e-5 (n = 0.5) .. 8.4e-5 (n = 8) .. 8.0e-5 (n = 1000); precise <= 1.7e-7.
 // Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode for n < 1/4
 // (read as 0 under DAZ; for n >= 1/4 their x^n < 2^-31 flushes); no subnormal intermediates.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "shading/cosn/cosn_coefficients.h"
 #include "shading/cosn/exp2_log2.h"
@@ -50,20 +52,41 @@ double pow_exp2_log2_bound_weighted(double log_rel, double exp_weighted) {
 namespace {
 namespace k = coefficients;
 
-// Exponents from which the short path applies (see Exp2LogKernel): n >= 1/4, so that
-// 2^(-25/n) >= 2^-100 is normal and subnormal x, whose x^n < 2^-31, may be flushed with it.
+// Exponents from which the short path applies (see Exp2LogKernel): n >= 1/4, so that its
+// threshold x0 (about 2^(-24/n) >= 2^-97) is normal and every subnormal x lies below it.
 constexpr float kShortPathFrom = 0.25f;
 
-// c[0] = x0 = 2^(-25/n) rounded to float, k = 1 where the short path applies (n >= 1/4).
+// The short path's threshold: the smallest float x0 with x0^n >= 2^-24 / ((1 - rel_t)(1 - rel_p)),
+// so that the computed result is >= 2^-24 for every x in [x0, 1] (no flush needed there).
+// rel_t: relative error of 2^t' against x^n for |t| <= 25 (|t' - t| <= rho |t|, exp2_log2.h);
+// rel_p: relative error of P(f) (weighted absolute error w: at most w / P(-1/2) for f <= 0 and
+// 2w / P(0) for f > 0, so 2w covers both).
+double short_path_threshold(double n, double log_rel, double exp_weighted) {
+  const double rho = (log_rel + 3.0 * detail::kUnitRoundoff) * (1.0 + 1e-6);
+  const double rel_t = 25.0 * rho * std::numbers::ln2 * (1.0 + 1e-3);
+  const double rel_p = 2.0 * exp_weighted;
+  const double target = 0x1p-24 / ((1.0 - rel_t) * (1.0 - rel_p)) * (1.0 + 1e-9);
+  const double x0 = std::pow(target, 1.0 / n);
+  float x0f = static_cast<float>(x0);
+  if (static_cast<double>(x0f) < x0) x0f = std::nextafter(x0f, 2.0f);
+  return x0f;
+}
+
+// c[0] = x0 (short_path_threshold) and k = 1 where the short path applies (n >= 1/4).
 Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
   Prepared p = detail::prepared_for(m, n);
+  const double log_rel = q_err + detail::kPolySlack, exp_weighted = p_err + detail::kPolySlack;
+  // The Horner rounding of P (relative 2u of a value <= 1) is absolute <= kPolySlack.
+  p.bound = detail::pow_exp2_log2_bound_weighted(log_rel, exp_weighted);
   if (p.n >= kShortPathFrom) {
     p.k = 1;
-    p.c[0] = static_cast<float>(std::exp2(-25.0 / p.n));
+    const double x0 = short_path_threshold(detail::clamp_exponent(n), log_rel, exp_weighted);
+    p.c[0] = static_cast<float>(x0);
+    // Below x0 the result is 0 where the true value is up to x0^n (a little above 2^-24): that
+    // replaces the flush's share of the bound.
+    const double zeroed = std::pow(x0, detail::clamp_exponent(n)) * (1.0 + 1e-9);
+    p.bound += std::max(0.0, zeroed - detail::kFlushError);
   }
-  // The Horner rounding of P (relative 2u of a value <= 1) is absolute <= kPolySlack.
-  p.bound = detail::pow_exp2_log2_bound_weighted(q_err + detail::kPolySlack,
-                                                 p_err + detail::kPolySlack);
   return p;
 }
 
@@ -78,30 +101,31 @@ Prepared prepare_precise(double n) {
 }
 
 // One tier: log2 polynomial Q, exp2 polynomial P with P(0) = 1 exactly (kExp2C*).
-// Short path (n >= 1/4), the whole contract in two clamps and one mask: x is clamped to
-// [x0, 1], x0 = 2^(-25/n). NaN (max returns its second operand), x <= 0, subnormal and tiny x
-// become x0, whose result (~2^-25; their true value is below 2^-25 (1 + 1e-3)) the flush turns
-// into 0; x >= 1 and +inf become 1, where r = 0, t = 0, f = 0 and P(0) = 1 give exactly 1. The
-// lower clamp also keeps t = n log2 x >= -25 (1 + rho) without clamping t. For x in [x0, 1) the
-// results are the general path's bit for bit (t >= -25 there needs no clamp; below x0 both
-// flush). y <= 1 without a min: t <= 0; for t in [-1/2, 0] (i = 0) the last Horner step is
+// Short path (n >= 1/4), the whole contract in one clamp and one mask: the result is kept where
+// x >= x0 (short_path_threshold) and 0 elsewhere; the compare is false for NaN, x <= 0, subnormal
+// and tiny x, and true for x >= 1 and +inf, which the upper clamp turns into 1 (r = 0, t = 0,
+// f = 0 and P(0) = 1 give exactly 1). x0 makes every kept result >= 2^-24 (no flush) and keeps
+// t >= -25 (a normal 2^i). Lanes below x0 compute finite garbage from their bits (negative x,
+// -NaN) that the mask drops; +NaN clamps to 1 and is dropped too. The compare runs beside the
+// polynomials instead of after them, which shortens the dependency chain (~12 % faster than a
+// lower clamp of x plus a flush of y). For x in [x0, 1) the results are the general path's bit
+// for bit. y <= 1 without a min: t <= 0; for t in [-1/2, 0] (i = 0) the last Horner step is
 // fma(R(f), f, 1) with R > 0 (R ~ ln 2) and f <= 0, which rounds to at most 1; for i <= -1,
 // y <= P(1/2)/2 (tests/test_cosn_contract.cpp checks every float where t is in [-1/2, 0]).
 template <const auto& Q, const auto& P>
 struct Exp2LogKernel {
   static_assert(P[0] == 1.0f, "the short path needs P(0) = 1 exactly (kExp2C*)");
   static constexpr int32_t kOneBits = std::bit_cast<int32_t>(1.0f);
-  static constexpr int32_t kFlushBits = std::bit_cast<int32_t>(detail::kFlushBelow);
   F8 n, x0;
   bool short_path;
   explicit Exp2LogKernel(const Prepared& p) : n(p.n), x0(p.c[0]), short_path(p.k == 1) {}
   F8 operator()(F8 x) const {
     if (!short_path) return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P));
-    // The upper clamp and the flush compare in integer lanes (same order for positive floats:
-    // max(x, x0) is positive, y is positive and finite), which spreads the work over more ports.
-    const F8 xc = as_float(min(as_int(max(x, x0)), I8(kOneBits)));
+    // The upper clamp in integer lanes (the same order as floats for x >= 0; negative x keep
+    // their negative bits and are dropped by the mask).
+    const F8 xc = as_float(min(as_int(x), I8(kOneBits)));
     const F8 y = detail::exp2_poly(n * detail::log2_poly_normal(xc, Q), P);
-    return mask_to_zero(as_int(y) > I8(kFlushBits - 1), y);  // y >= 2^-24
+    return mask_to_zero(x >= x0, y);
   }
 };
 using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2C3>;
