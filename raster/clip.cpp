@@ -1,7 +1,10 @@
 // Homogeneous Sutherland-Hodgman clipping (see clip.h for sources and rules).
 #include "raster/clip.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "shading/lanes.h"
 
 namespace specula::raster {
 
@@ -29,6 +32,46 @@ double ClipVolume::distance(const glm::dvec4& v, int plane) const {
 
 bool is_finite(const glm::dvec4& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
+                       const Viewport& viewport, unsigned* outcode, int32_t* x, int32_t* y,
+                       float* depth, float* inv_w) {
+  const int n = static_cast<int>(positions.size());
+  if (n == 0) return;
+  const float* p = &positions.data()->x;
+  const D8 half_x(128.0 * viewport.width), half_y(128.0 * viewport.height);
+  const D8 zero(0.0), magic(6755399441055744.0);  // snap_vertex's round-half-even constant
+  auto bit = [](M8 inside, unsigned b) { return select(inside, I8(0), I8(static_cast<int32_t>(b))); };
+  for (int first = 0; first < n; first += 8) {
+    const int count = std::min(8, n - first);
+    // Lanes past the end repeat the last vertex; only `count` lanes are stored.
+    const I8 vertex = min(I8(first) + I8::step(), I8(n - 1)) * I8(4);
+    const D8 vx(gather(p, vertex)), vy(gather(p, vertex + I8(1)));
+    const D8 vz(gather(p, vertex + I8(2))), vw(gather(p, vertex + I8(3)));
+    // ClipVolume::outcode, plane by plane.
+    I8 code = bit(vz + vw >= zero, kClipNear) | bit(vw - D8(kMinClipW) >= zero, kClipW) |
+              bit(vx + D8(volume.kx_lo) * vw >= zero, kClipLeft) |
+              bit(D8(volume.kx_hi) * vw - vx >= zero, kClipRight) |
+              bit(D8(volume.ky_lo) * vw - vy >= zero, kClipTop) |
+              bit(vy + D8(volume.ky_hi) * vw >= zero, kClipBottom);
+    if (volume.far_plane) code = code | bit(vw - vz >= zero, kClipFar);
+    // Finite: v * 0 == 0 (NaN for NaN and inf).
+    const M8 finite = (vx * zero == zero) & (vy * zero == zero) & (vz * zero == zero) & (vw * zero == zero);
+    code = select(finite, code, I8(static_cast<int32_t>(kClipInvalid)));
+    // snap_vertex.
+    const D8 iw = D8(1.0) / vw;
+    const I8 sx = to_int(((vx * iw * half_x + half_x) + magic) - magic);
+    const I8 sy = to_int(((half_y - vy * iw * half_y) + magic) - magic);
+    const F8 sd = to_float((vw - vz) * D8(0.5) * iw), sw = to_float(iw);
+    alignas(32) int32_t codes[8], xs[8], ys[8];
+    alignas(32) float ds[8], ws[8];
+    code.store(codes), sx.store(xs), sy.store(ys), sd.store(ds), sw.store(ws);
+    for (int k = 0; k < count; ++k) {
+      outcode[first + k] = static_cast<unsigned>(codes[k]);
+      x[first + k] = xs[k], y[first + k] = ys[k], depth[first + k] = ds[k], inv_w[first + k] = ws[k];
+    }
+  }
 }
 
 namespace {

@@ -10,6 +10,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <span>
+
 #include "raster/pixel_batch.h"
 #include "raster/snap.h"
 
@@ -63,5 +66,16 @@ int clip_triangle(const ClipVolume& volume, const ClipVertex in[3], int num_attr
 
 // True when every component is finite.
 bool is_finite(const glm::dvec4& v);
+
+// Outcode bit of a vertex with a NaN or inf component (no other bit is set then).
+inline constexpr unsigned kClipInvalid = 1u << 31;
+
+// For each vertex: outcode[i] = volume.outcode(p) (kClipInvalid when !is_finite(p)) and, where
+// that is 0, the snapped vertex snap_vertex(p, viewport) in x, y, depth, inv_w (elsewhere those
+// are unspecified). Eight vertices at a time in double lanes with the scalar functions'
+// operations in their order (-ffp-contract=off), so the results are bit-identical to them.
+void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
+                       const Viewport& viewport, unsigned* outcode, int32_t* x, int32_t* y,
+                       float* depth, float* inv_w);
 
 }  // namespace specula::raster

@@ -20,7 +20,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-constexpr unsigned kInvalidVertex = 1u << 31;  // outcode bit: NaN or inf component
 }  // namespace
 
 FrameStats& FrameStats::operator+=(const FrameStats& o) {
@@ -131,15 +130,8 @@ void Frame::prepare() {
     // Vertices: outcode, and the snapped position of those inside every plane.
     screen.resize(num_vertices);
     outcode.resize(num_vertices);
-    for (std::size_t i = 0; i < num_vertices; ++i) {
-      const glm::dvec4 p(draw.positions[i]);
-      const unsigned code = is_finite(p) ? volume.outcode(p) : kInvalidVertex;
-      outcode[i] = code;
-      if (code == 0) {
-        const SnappedVertex v = snap_vertex(p, s.viewport);
-        screen.x[i] = v.x, screen.y[i] = v.y, screen.depth[i] = v.depth, screen.inv_w[i] = v.inv_w;
-      }
-    }
+    classify_and_snap(draw.positions, volume, s.viewport, outcode.data(), screen.x.data(),
+                      screen.y.data(), screen.depth.data(), screen.inv_w.data());
 
     // Triangles in chunks, so that the chunk's set-up results are still in cache when they are
     // copied out. Within a chunk, slots count from 0 in submission order (clipped triangles
@@ -157,7 +149,7 @@ void Frame::prepare() {
           continue;
         }
         const unsigned c0 = outcode[idx[0]], c1 = outcode[idx[1]], c2 = outcode[idx[2]];
-        if ((c0 | c1 | c2) & kInvalidVertex) {
+        if ((c0 | c1 | c2) & kClipInvalid) {
           ++s.stats.triangles_invalid;
           continue;
         }

@@ -1,0 +1,79 @@
+// classify_and_snap (eight vertices in double lanes) gives bit for bit the outcode and snapped
+// vertex of the scalar ClipVolume::outcode / snap_vertex, which the oracle uses: random clip
+// positions in and around the view volume, on its planes, at the guard band, and NaN/inf.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "raster/clip.h"
+#include "raster/snap.h"
+
+namespace specula::test {
+namespace {
+
+using raster::ClipVolume;
+using raster::Viewport;
+
+std::vector<glm::vec4> hard_positions(int count, const Viewport& vp) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::nanf("");
+  const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, nan, 1e-40f, 1e30f, -1e30f};
+  // x/w at the guard band: screen x = +-32768 samples.
+  const float guard = 2.0f * raster::kGuardBand / static_cast<float>(vp.width);
+  std::vector<glm::vec4> p;
+  for (int i = 0; i < count; ++i) {
+    const float w = i % 5 == 0 ? u(rng) * 4.0f - 1.0f : 0.25f + 3.0f * u(rng);
+    glm::vec4 v(w * (4.0f * u(rng) - 2.0f), w * (4.0f * u(rng) - 2.0f), w * (3.0f * u(rng) - 1.5f), w);
+    switch (i % 11) {
+      case 0: v.z = -v.w; break;  // on the near plane
+      case 1: v.z = v.w; break;   // on the far plane
+      case 2: v.x = v.w * (guard - 1.0f) * (u(rng) < 0.5f ? 1.0f : -1.0f); break;
+      case 3: v[static_cast<int>(u(rng) * 4) % 4] = special[i % 10]; break;
+      case 4: v.x = v.w * std::round(u(rng) * 64.0f) / 32.0f - v.w; break;  // on sample corners
+      default: break;
+    }
+    p.push_back(v);
+  }
+  return p;
+}
+
+TEST(RasterSnap, LanesMatchScalarOutcodeAndSnapBitForBit) {
+  for (const Viewport vp : {Viewport{1920, 1080}, Viewport{16384, 16384}, Viewport{250, 3}}) {
+    for (const bool far : {true, false}) {
+      const ClipVolume volume(vp, far);
+      // Counts that are not multiples of 8 exercise the last, partial batch.
+      for (const int n : {0, 1, 7, 8, 9, 1003}) {
+        const std::vector<glm::vec4> p = hard_positions(n, vp);
+        std::vector<unsigned> code(n);
+        std::vector<int32_t> x(n), y(n);
+        std::vector<float> depth(n), inv_w(n);
+        raster::classify_and_snap(p, volume, vp, code.data(), x.data(), y.data(), depth.data(),
+                                  inv_w.data());
+        int inside = 0;
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec4 d(p[i]);
+          const unsigned expected = raster::is_finite(d) ? volume.outcode(d) : raster::kClipInvalid;
+          ASSERT_EQ(code[i], expected) << "vertex " << i << " of " << n;
+          if (expected != 0) continue;
+          ++inside;
+          const raster::SnappedVertex s = raster::snap_vertex(d, vp);
+          ASSERT_EQ(x[i], s.x) << "vertex " << i;
+          ASSERT_EQ(y[i], s.y) << "vertex " << i;
+          ASSERT_EQ(std::bit_cast<uint32_t>(depth[i]), std::bit_cast<uint32_t>(s.depth)) << i;
+          ASSERT_EQ(std::bit_cast<uint32_t>(inv_w[i]), std::bit_cast<uint32_t>(s.inv_w)) << i;
+        }
+        if (n == 1003) {
+          EXPECT_GT(inside, 200);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace specula::test
