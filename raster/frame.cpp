@@ -158,7 +158,7 @@ void Frame::prepare() {
           continue;
         }
         if ((c0 | c1 | c2) == 0) {
-          batch_index.insert(batch_index.end(), idx, idx + 3);
+          batch_index.push_back(idx[0]), batch_index.push_back(idx[1]), batch_index.push_back(idx[2]);
           batch_slot.push_back(next_slot++);
           continue;
         }
@@ -203,6 +203,8 @@ void Frame::prepare() {
       run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
 
       // Kept triangles in slot order: frame slot, planes, bins.
+      std::size_t planes_end = s.planes.size();
+      s.planes.resize(planes_end + static_cast<std::size_t>(next_slot) * stride);  // trimmed below
       for (uint32_t slot = 0; slot < next_slot; ++slot) {
         if (!keep_slot[slot]) {
           ++s.stats.triangles_culled;
@@ -214,8 +216,8 @@ void Frame::prepare() {
         t.slot = frame_slot;
         s.slot_draw.push_back(draw_index);
         s.triangles.push_back(t);
-        const float* planes = &scratch.planes[static_cast<std::size_t>(slot) * stride];
-        s.planes.insert(s.planes.end(), planes, planes + stride);
+        std::copy_n(&scratch.planes[static_cast<std::size_t>(slot) * stride], stride, &s.planes[planes_end]);
+        planes_end += stride;
         if (t.y_begin >= t.y_end) continue;
         const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
         const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
@@ -238,6 +240,7 @@ void Frame::prepare() {
           }
         }
       }
+      s.planes.resize(planes_end);
     }
   }
   s.pending.clear();

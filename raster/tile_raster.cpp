@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <type_traits>
 
 #include "raster/block_raster.h"
 #include "raster/fixed_point.h"
@@ -64,7 +66,6 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
   const int x_min = std::max<int>(t.x_begin, tx0), x_max = std::min<int>(t.x_end, tx1);
   const I8 slot8(static_cast<int32_t>(t.slot));
   I8 passed(0);
-  const EdgeEquations edges = edge_equations(t);
   const F8 zx(t.zx), zy(t.zy), z0(t.z0);
   const float x0 = static_cast<float>(t.x[0]) * (1.0f / kSubpixelOne);
   const float y0 = static_cast<float>(t.y[0]) * (1.0f / kSubpixelOne);
@@ -104,33 +105,41 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
     const int x_first = x_min & ~7;
     I8 e_row[3], e_step_x[3], e_step_y[3];
+    const int32_t X = 256 * x_first + 128, Y = 256 * y_first + 128;  // 24.8 sample centre
     for (int k = 0; k < 3; ++k) {
-      const int64_t e = int64_t{edges.a[k]} * (256 * int64_t{x_first} + 128) +
-                        int64_t{edges.b[k]} * (256 * int64_t{y_first} + 128) + edges.c[k];
-      assert(e >= -kBlockEdgeBound && e <= kBlockEdgeBound);
-      e_row[k] = I8(static_cast<int32_t>(e)) + I8::step() * I8(256 * edges.a[k]);
-      e_step_x[k] = I8(8 * 256 * edges.a[k]);
-      e_step_y[k] = I8(256 * edges.b[k]);
+      // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates).
+      const EdgeFromVertex edge = edge_from_vertex(t, k);
+      assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlockEdgeBound);
+      const int32_t e = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
+      e_row[k] = I8(e) + I8::step() * I8(256 * edge.a);
+      e_step_x[k] = I8(8 * 256 * edge.a);
+      e_step_y[k] = I8(256 * edge.b);
     }
     // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
     // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them. The cut
-    // is folded into the sign test as a fourth function, x_max - 1 - x.
-    const bool cut_right = x_max == tx1;
-    const I8 cut_row = cut_right ? I8(x_max - 1 - x_first) - I8::step() : I8(0);
-    const I8 cut_step(cut_right ? 8 : 0);
+    // is a fourth function in the sign test, x_max - 1 - x; without a cut the loop has no mask.
     const F8 dx_first = dx_at(x_first);
-    for (int y = y_first; y < y_last; ++y) {
-      I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
-      const F8 z_row = z_of_row(y);
-      F8 dx = dx_first;
-      for (int x = x_first; x < x_max; x += 8) {
-        // Covered: every E >= 0 and left of the cut (sign bits clear).
-        write8(x, y, dx, z_row, (e0 | e1 | e2 | cut) > I8(-1));
-        e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2], cut -= cut_step;
-        dx += F8(8.0f);
+    auto rows = [&](auto cut_right) {
+      const I8 cut_row = I8(x_max - 1 - x_first) - I8::step();
+      for (int y = y_first; y < y_last; ++y) {
+        I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
+        const F8 z_row = z_of_row(y);
+        F8 dx = dx_first;
+        for (int x = x_first; x < x_max; x += 8) {
+          // Covered: every E >= 0 and left of the cut (sign bits clear).
+          I8 outside = e0 | e1 | e2;
+          if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
+          write8(x, y, dx, z_row, outside > I8(-1));
+          e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
+          dx += F8(8.0f);
+        }
+        for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
       }
-      for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
-    }
+    };
+    if (x_max == tx1)
+      rows(std::true_type{});
+    else
+      rows(std::false_type{});
     return passed;
   }
 
@@ -138,6 +147,7 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
   // x >= -q) or from the right (a < 0: x < q + 1); edges with every sample of that part on their
   // inner side bound nothing (horizontal ones among them: setup decided their rows) and are not
   // walked, so a tile inside the triangle costs no row set-up at all.
+  const EdgeEquations edges = edge_equations(t);
   EdgeWalk left[3], right[3];
   int num_left = 0, num_right = 0;
   for (int k = 0; k < 3; ++k) {

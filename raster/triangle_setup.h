@@ -46,14 +46,23 @@ struct EdgeEquations {
   int32_t a[3];  // dE/dX (1/256 sample units of X)
   int32_t b[3];  // dE/dY
 };
+// Edge k's a, b, its start vertex (Xi, Yi) and the top-left bias (0 or 1): E = a (X - Xi) +
+// b (Y - Yi) - bias, which the block path evaluates in int32 near the triangle.
+struct EdgeFromVertex {
+  int32_t a, b, xi, yi, bias;
+};
+inline EdgeFromVertex edge_from_vertex(const RasterTriangle& t, int k) {
+  const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;  // start (k+1)%3, end (k+2)%3
+  const int32_t a = t.y[i] - t.y[j], b = t.x[j] - t.x[i];
+  const bool top_left = a > 0 || (a == 0 && b > 0);
+  return {a, b, t.x[i], t.y[i], top_left ? 0 : 1};
+}
 inline EdgeEquations edge_equations(const RasterTriangle& t) {
   EdgeEquations e;
   for (int k = 0; k < 3; ++k) {
-    const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;  // start (k+1)%3, end (k+2)%3
-    const int32_t a = t.y[i] - t.y[j], b = t.x[j] - t.x[i];
-    const bool top_left = a > 0 || (a == 0 && b > 0);
-    e.a[k] = a, e.b[k] = b;
-    e.c[k] = -(int64_t{a} * t.x[i] + int64_t{b} * t.y[i]) - (top_left ? 0 : 1);
+    const EdgeFromVertex v = edge_from_vertex(t, k);
+    e.a[k] = v.a, e.b[k] = v.b;
+    e.c[k] = -(int64_t{v.a} * v.xi + int64_t{v.b} * v.yi) - v.bias;
   }
   return e;
 }
