@@ -23,8 +23,9 @@
 
 namespace specula::raster {
 
-// What the rasterization pass needs of a triangle, in one cache line: tiles keep copies
-// (Frame::State::bins), and the edge equations are recomputed from the vertices (edge_equations()).
+// What the rasterization pass needs of a triangle, in one cache line: the frame keeps one per
+// slot (Frame::State::triangles, which the tile bins index), and the edge equations are
+// recomputed from the vertices (edge_equations()).
 struct alignas(64) RasterTriangle {
   int32_t x[3], y[3];  // snapped vertices, 24.8, winding normalised (interior E > 0)
   // Samples that can be covered lie in [x_begin, x_end) x [y_begin, y_end), clamped to the grid
