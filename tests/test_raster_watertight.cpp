@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -194,6 +195,40 @@ TEST(RasterWatertight, GroundPlaneCrossingNearPlaneCoversOnce) {
       }
     }
   EXPECT_GT(inside, kW * kH / 4);
+}
+
+// Planes through the eye's neighbourhood at random heights, yaws and tilts, cut by the near
+// plane into fans of pieces whose vertices are snapped one by one: a piece whose winding flipped
+// after snapping would double-cover with cull none. (5000 trials with ssaa 1, 2 and 4 found no
+// sample covered twice; this keeps 300 of them.)
+TEST(RasterWatertight, RandomNearPlaneCrossingPlanesNeverCoverASampleTwice) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  int seen = 0;  // trials whose plane covers at least 1 % of the samples
+  for (int trial = 0; trial < 300; ++trial) {
+    const float height = -0.02f - 2.0f * u(rng), behind = 0.05f + 5.0f * u(rng), yaw = 6.28f * u(rng);
+    const float tilt = -0.5f + u(rng);
+    const int nx = 5 + static_cast<int>(30 * u(rng)), ny = 5 + static_cast<int>(30 * u(rng));
+    std::vector<int> flips(64 * 64);
+    for (int& f : flips) f = static_cast<int>(rng() & 1u);
+    const float half = 1.0f + 20.0f * u(rng), ahead = 1.0f + 50.0f * u(rng);
+    const float cy = std::cos(yaw), sy = std::sin(yaw), ct = std::cos(tilt), st = std::sin(tilt);
+    const Mesh m = grid(
+        nx, ny,
+        [&](int i, int j) {
+          const glm::vec3 p(-half + 2 * half * i / nx, height, behind - (behind + ahead) * j / ny);
+          const glm::vec3 q(cy * p.x - sy * p.z, p.y, sy * p.x + cy * p.z);
+          return glm::vec3(q.x, ct * q.y - st * q.z, st * q.y + ct * q.z);
+        },
+        [&](int i, int j) { return flips[j * 64 + i] != 0; });
+    const int ssaa = 1 + trial % 2;
+    const std::vector<int> c = counts(m, CullMode::none, ssaa);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      ASSERT_LE(c[i], 1) << "trial " << trial << " ssaa " << ssaa << " sample " << i % (kW * ssaa)
+                         << "," << i / (kW * ssaa);
+    seen += std::count(c.begin(), c.end(), 1) * 100 > static_cast<long>(c.size());
+  }
+  EXPECT_GT(seen, 150);
 }
 
 }  // namespace
