@@ -119,27 +119,39 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them. The cut
     // is a fourth function in the sign test, x_max - 1 - x; without a cut the loop has no mask.
     const F8 dx_first = dx_at(x_first);
-    auto rows = [&](auto cut_right) {
+    // The number of blocks per row is a template constant for the common small counts: a loop
+    // exit that changes from triangle to triangle mispredicts.
+    const int num_blocks = (x_max - x_first + 7) / 8;
+    auto rows = [&](auto cut_right, auto fixed_blocks) {
+      const int blocks = fixed_blocks > 0 ? static_cast<int>(fixed_blocks) : num_blocks;
       const I8 cut_row = I8(x_max - 1 - x_first) - I8::step();
       for (int y = y_first; y < y_last; ++y) {
         I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
         const F8 z_row = z_of_row(y);
         F8 dx = dx_first;
-        for (int x = x_first; x < x_max; x += 8) {
+        for (int b = 0; b < blocks; ++b) {
           // Covered: every E >= 0 and left of the cut (sign bits clear).
           I8 outside = e0 | e1 | e2;
           if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
-          write8(x, y, dx, z_row, outside > I8(-1));
+          write8(x_first + 8 * b, y, dx, z_row, outside > I8(-1));
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
           dx += F8(8.0f);
         }
         for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
       }
     };
+    auto by_count = [&](auto cut_right) {
+      switch (num_blocks) {
+        case 1: return rows(cut_right, std::integral_constant<int, 1>{});
+        case 2: return rows(cut_right, std::integral_constant<int, 2>{});
+        case 3: return rows(cut_right, std::integral_constant<int, 3>{});
+        default: return rows(cut_right, std::integral_constant<int, 0>{});
+      }
+    };
     if (x_max == tx1)
-      rows(std::true_type{});
+      by_count(std::true_type{});
     else
-      rows(std::false_type{});
+      by_count(std::false_type{});
     return passed;
   }
 
