@@ -10,14 +10,23 @@
 //   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
 //                 4 lights, n = 32, blinn, exact and auto; and redraw/ of default and large
 //                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float, auto and
-//                 schlick (the cheapest method: the floor of the shading stage)
+//                 schlick (the cheapest method: the floor of the shading stage);
+//                 shade/ of the same scenes: the shade pass alone (FrameStats::shade_seconds)
+//                 of pow-float, auto and schlick drawn in turn in one loop, so that load on the
+//                 machine hits all three alike (issue 5's figure: counter speedup = pow-float /
+//                 auto, floor = pow-float / schlick; each method's fastest frame, the least
+//                 disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of
+//                 a sphere's visible half, ns per eight lanes (the shader without interpolation)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
 //                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
 //                 benchmarks: filter with --benchmark_filter)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -25,6 +34,7 @@
 
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
+#include "shading/phong_blinn.h"
 
 namespace {
 
@@ -120,6 +130,88 @@ void add(const Config& c, bool redraw = false) {
       ->MinTime(0.2);
 }
 
+// shade/...: the shade pass of pow-float (the fastest exact pow), auto and schlick (the floor),
+// each prepared once and drawn in turn every iteration. Per method the fastest shade pass of
+// all iterations (ms): on a shared machine the least disturbed frame is the repeatable figure.
+void run_shade_pass(benchmark::State& state, Config c) {
+  const Scene& scene = cached_scene(c.scene, c.lights);
+  const std::vector<std::string> methods = {"pow-float", "auto", "schlick"};
+  std::vector<std::unique_ptr<PreparedScene>> prepared;
+  for (const std::string& m : methods) {
+    c.cosn = m;
+    prepared.push_back(std::make_unique<PreparedScene>(scene, options_of(c)));
+  }
+  std::vector<uint8_t> pixels(static_cast<size_t>(c.width) * c.height * 4);
+  raster::Target target;
+  target.pixels = pixels.data();
+  target.row_stride_bytes = static_cast<size_t>(c.width) * 4;
+  std::vector<double> fastest(methods.size(), std::numeric_limits<double>::infinity());
+  for (auto _ : state) {
+    for (size_t m = 0; m < methods.size(); ++m) {
+      fastest[m] = std::min(fastest[m], prepared[m]->render(target).stats.shade_seconds);
+      benchmark::DoNotOptimize(pixels.data());
+    }
+  }
+  state.counters["pow_float_ms"] = fastest[0] * 1e3;
+  state.counters["auto_ms"] = fastest[1] * 1e3;
+  state.counters["schlick_ms"] = fastest[2] * 1e3;
+  state.counters["speedup"] = fastest[0] / fastest[1];
+  state.counters["floor"] = fastest[0] / fastest[2];
+  std::string label;
+  for (const MaterialChoice& m : prepared[1]->materials())
+    if (label.find(m.method) == std::string::npos) label += (label.empty() ? "" : ",") + m.method;
+  state.SetLabel("auto=" + label);
+}
+
+// shader/...: shade_phong_blinn alone on batches of eight samples of a unit sphere's half that
+// faces the viewer (the default scene's lights, camera distance and a Blinn n = 32 material of
+// the given method), ns per eight lanes. No interpolation, no tile work: the shader's own cost.
+void run_shader(benchmark::State& state, int lights, std::string method) {
+  const Scene& scene = cached_scene("default", lights);
+  std::vector<ShadingLight> shading_lights;
+  for (const Light& l : scene.lights) shading_lights.push_back(prepare_light(l, scene.exposure));
+  Material material = scene.materials[8];  // blinn n = 32
+  MaterialOverrides o;
+  o.has_shininess = true;
+  o.shininess = 32.0f;
+  const ShadingMaterial m =
+      prepare_material(material, scene.ambient, o, *cosn::find_method(method));
+  Viewer viewer;
+  viewer.position = {0.0f, 0.0f, 15.8f};
+  // 64 x 64 batches of eight lanes over the visible half: normals of length 0.98..1 (as
+  // interpolated between unit vertex normals), positions on the sphere.
+  constexpr int kSide = 64;
+  std::vector<SurfaceLanes> batches(kSide * kSide);
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i) {
+      alignas(32) float p[3][8], nn[3][8];
+      for (int k = 0; k < 8; ++k) {
+        const float u = ((i * 8 + k + 0.5f) / (kSide * 8)) * 2.0f - 1.0f;
+        const float v = ((j + 0.5f) / kSide) * 2.0f - 1.0f;
+        const float r2 = std::min(u * u + v * v, 1.0f);
+        const glm::vec3 q(u, v, std::sqrt(1.0f - r2));
+        const float len = 0.98f + 0.02f * static_cast<float>((i + j + k) % 5) / 4.0f;
+        for (int a = 0; a < 3; ++a) p[a][k] = q[a], nn[a][k] = q[a] * len;
+      }
+      for (int a = 0; a < 3; ++a) {
+        batches[j * kSide + i].position[a] = F8::load(p[a]);
+        batches[j * kSide + i].normal[a] = F8::load(nn[a]);
+      }
+    }
+  ScopedFlushDenormals ftz;
+  for (auto _ : state) {
+    for (const SurfaceLanes& s : batches) {
+      F8 rgb[3];
+      shade_phong_blinn(m, shading_lights, viewer, s, rgb);
+      benchmark::DoNotOptimize(rgb);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(batches.size()));
+  state.counters["ns_per_8"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * batches.size()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,6 +246,24 @@ int main(int argc, char** argv) {
           for (const char* cosn : {"pow-float", "auto", "schlick"})
             add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
   }
+  for (const char* scene : {"default", "large"})
+    for (int lights : {1, 4})
+      for (float n : {32.0f, 1000.0f}) {
+        const std::string name = std::string("shade/") + scene + "/1280x720/lights:" +
+                                 std::to_string(lights) + "/n:" + std::to_string(static_cast<int>(n)) +
+                                 "/blinn";
+        benchmark::RegisterBenchmark(name.c_str(), run_shade_pass,
+                                     Config{scene, 1280, 720, lights, n, ShadingModel::blinn, ""})
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->MinTime(2.0);
+      }
+  for (int lights : {1, 4})
+    for (const char* method : {"pow-float", "exp2-poly-fast", "schlick"}) {
+      const std::string name = "shader/lights:" + std::to_string(lights) + "/n:32/blinn/" + method;
+      benchmark::RegisterBenchmark(name.c_str(), run_shader, lights, std::string(method))
+          ->Unit(benchmark::kMicrosecond);
+    }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <span>
 
 #include "shading/cosn/cosn.h"
@@ -60,6 +61,14 @@ inline F8 inverse_length(F8 len2) {
   return mask_to_zero(ok, F8(1.0f) / sqrt(select(ok, len2, F8(1.0f))));
 }
 
+// Lights shaded per pass: their cos^n inputs are collected, then evaluated by one span call
+// (cosn.h: the kernel runs inlined in one loop; no call, no register spills per light).
+inline constexpr int kLightsPerPass = 8;
+
+// Exact sqrt and division are the dearest operations here (about 2 and 1 ns per eight lanes on
+// the reference VM): N and V are normalised once per pixel; per light, L only enters dot
+// products, which are scaled by 1/d instead of normalising L, and Blinn's N·H is one division
+// by |H|. The sign of N·L is known before 1/d, so an unlit light costs no sqrt.
 template <ShadingModel kModel>
 inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> lights,
                         const Viewer& viewer, const SurfaceLanes& s, F8 rgb[3]) {
@@ -84,46 +93,69 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
 
   F8 diffuse[3] = {F8::zero(), F8::zero(), F8::zero()};   // Σ IP·max(N·L, 0)
   F8 specular[3] = {F8::zero(), F8::zero(), F8::zero()};  // Σ IP·S
-  for (const ShadingLight& light : lights) {
-    Vec8 l;
-    F8 attenuation;
-    if (light.type == LightType::directional) {
-      l = {F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)};
-      attenuation = F8(1.0f);
-    } else {
-      l = {F8(light.position.x) - s.position[0], F8(light.position.y) - s.position[1],
-           F8(light.position.z) - s.position[2]};
-      const F8 d2 = dot(l, l);
-      const F8 inv_d = inverse_length(d2);
-      l = {l.x * inv_d, l.y * inv_d, l.z * inv_d};
-      attenuation = inv_d * inv_d;  // 1/d^2, 0 for a light at the point
-      if (light.inv_range4 > 0.0f) {
-        const F8 window = F8(1.0f) - d2 * d2 * F8(light.inv_range4);
-        attenuation *= min(max(window, F8::zero()), F8(1.0f));
+  for (size_t first = 0; first < lights.size(); first += kLightsPerPass) {
+    const size_t last = std::min(lights.size(), first + kLightsPerPass);
+    // Lights with a lit lane: cos^n input (8 floats each) and the lanes' weight.
+    alignas(32) float x_lanes[kLightsPerPass * 8];
+    F8 weight[kLightsPerPass];
+    const ShadingLight* lit_light[kLightsPerPass];
+    int num_lit = 0;
+    for (size_t i = first; i < last; ++i) {
+      const ShadingLight& light = lights[i];
+      Vec8 l;                // towards the light; length d (point, spot) or 1 (directional)
+      F8 d2 = F8(1.0f);      // d^2, m^2
+      F8 inv_d = F8(1.0f);   // 1/d, 0 for a light at the point
+      if (light.type == LightType::directional) {
+        l = {F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)};
+      } else {
+        l = {F8(light.position.x) - s.position[0], F8(light.position.y) - s.position[1],
+             F8(light.position.z) - s.position[2]};
+        d2 = dot(l, l);
       }
-      if (light.type == LightType::spot) {
-        const F8 cos_angle =
-            dot(l, Vec8{F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)});
-        F8 cone = fma(cos_angle, F8(light.cone_scale), F8(light.cone_offset));
-        cone = min(max(cone, F8::zero()), F8(1.0f));
-        attenuation *= cone * cone;
+      const F8 nl = dot(n, l);  // N·L·d
+      const M8 lit = (nl > F8::zero()) & (d2 > F8(kGuardLength2));
+      if (none(lit)) continue;
+      F8 attenuation = F8(1.0f);
+      if (light.type != LightType::directional) {
+        inv_d = inverse_length(d2);
+        attenuation = inv_d * inv_d;  // 1/d^2
+        if (light.inv_range4 > 0.0f) {
+          const F8 window = F8(1.0f) - d2 * d2 * F8(light.inv_range4);
+          attenuation *= min(max(window, F8::zero()), F8(1.0f));
+        }
+        if (light.type == LightType::spot) {
+          const F8 cos_angle =
+              dot(l, Vec8{F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)}) * inv_d;
+          F8 cone = fma(cos_angle, F8(light.cone_scale), F8(light.cone_offset));
+          cone = min(max(cone, F8::zero()), F8(1.0f));
+          attenuation *= cone * cone;
+        }
       }
+      const F8 ndl = nl * inv_d;
+      F8 x;
+      if constexpr (kModel == ShadingModel::phong) {
+        x = fms(F8(2.0f) * ndl, ndv, dot(l, v) * inv_d);  // R·V
+      } else {
+        const Vec8 h{fma(l.x, inv_d, v.x), fma(l.y, inv_d, v.y), fma(l.z, inv_d, v.z)};
+        const F8 h2 = dot(h, h);
+        const M8 h_ok = h2 > F8(kGuardLength2);
+        x = mask_to_zero(h_ok, (ndl + ndv) / sqrt(select(h_ok, h2, F8(1.0f))));  // N·H, 0 where H = 0
+      }
+      const F8 lit_attenuation = mask_to_zero(lit, attenuation);
+      const F8 diff = mask_to_zero(lit, ndl * attenuation);
+      for (int c = 0; c < 3; ++c) diffuse[c] = fma(F8(light.radiance[c]), diff, diffuse[c]);
+      x.store(x_lanes + 8 * num_lit);
+      weight[num_lit] = lit_attenuation;
+      lit_light[num_lit] = &light;
+      ++num_lit;
     }
-    const F8 ndl = dot(n, l);
-    const M8 lit = ndl > F8::zero();
-    if (none(lit)) continue;
-    F8 x;
-    if constexpr (kModel == ShadingModel::phong) {
-      x = fms(F8(2.0f) * ndl, ndv, dot(l, v));  // R·V
-    } else {
-      const Vec8 h{l.x + v.x, l.y + v.y, l.z + v.z};
-      x = (ndl + ndv) * inverse_length(dot(h, h));  // N·H, 0 where H = 0
-    }
-    const F8 spec = mask_to_zero(lit, cosn::eval(m.cosn, x)) * attenuation;
-    const F8 diff = mask_to_zero(lit, ndl) * attenuation;
-    for (int c = 0; c < 3; ++c) {
-      diffuse[c] = fma(F8(light.radiance[c]), diff, diffuse[c]);
-      specular[c] = fma(F8(light.radiance[c]), spec, specular[c]);
+    if (num_lit == 0) continue;
+    const std::span<float> xs(x_lanes, 8 * static_cast<size_t>(num_lit));
+    cosn::eval(m.cosn, xs, xs);  // in place: x_lanes now holds cos^n
+    for (int k = 0; k < num_lit; ++k) {
+      const F8 spec = F8::load(x_lanes + 8 * k) * weight[k];
+      for (int c = 0; c < 3; ++c)
+        specular[c] = fma(F8(lit_light[k]->radiance[c]), spec, specular[c]);
     }
   }
   for (int c = 0; c < 3; ++c) {
