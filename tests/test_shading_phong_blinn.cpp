@@ -121,6 +121,26 @@ TEST(PhongBlinn, ExactMethodMatchesDoubleReference) {
   }
 }
 
+TEST(PhongBlinn, MoreLightsThanOnePassMatchDoubleReference) {
+  // The shader evaluates cos^n for up to kLightsPerPass lights per span call: 12 lights take
+  // two passes (and lights that light no lane of a batch are left out of a pass).
+  static_assert(shading_detail::kLightsPerPass < 12);
+  std::mt19937 rng(77);
+  std::vector<Light> lights;
+  for (int i = 0; i < 4; ++i)
+    for (const Light& l : random_lights(rng)) lights.push_back(l);
+  for (Light& l : lights) l.intensity *= 0.25f;  // keep the sum near one light's
+  const Case c = random_points(rng, 2048);
+  Material mat;
+  mat.ks = {0.5f, 0.5f, 0.4f};
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
+    for (float n : {8.0f, 128.0f}) {
+      const double tolerance = 2e-6 + 1.3 * 3e-7 * n;
+      EXPECT_LE(compare_to_reference(mat, model, n, lights, c), tolerance)
+          << (model == ShadingModel::phong ? "phong" : "blinn") << " n=" << n;
+    }
+}
+
 // Eight identical lanes at `position` with `normal`, one light.
 glm::vec3 shade_one(const Material& mat, ShadingModel model, float n, const Light& light,
                     glm::vec3 eye, glm::vec3 position, glm::vec3 normal) {
