@@ -66,9 +66,10 @@ inline F8 inverse_length(F8 len2) {
 inline constexpr int kLightsPerPass = 8;
 
 // Exact sqrt and division are the dearest operations here (about 2 and 1 ns per eight lanes on
-// the reference VM): N and V are normalised once per pixel; per light, L only enters dot
-// products, which are scaled by 1/d instead of normalising L, and Blinn's N·H is one division
-// by |H|. The sign of N·L is known before 1/d, so an unlit light costs no sqrt.
+// the reference VM, with long latencies): N and V are normalised once per pixel; per light, L
+// only enters dot products, which are scaled by 1/d instead of normalising L; Blinn's N·H is
+// taken from d·H = L·d + V·d, so it waits for d = sqrt(d^2) but not for 1/d. The sign of N·L
+// is known before d, so a light that lights no lane costs no sqrt.
 template <ShadingModel kModel>
 inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> lights,
                         const Viewer& viewer, const SurfaceLanes& s, F8 rgb[3]) {
@@ -104,7 +105,7 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
       const ShadingLight& light = lights[i];
       Vec8 l;                // towards the light; length d (point, spot) or 1 (directional)
       F8 d2 = F8(1.0f);      // d^2, m^2
-      F8 inv_d = F8(1.0f);   // 1/d, 0 for a light at the point
+      F8 d = F8(1.0f), inv_d = F8(1.0f);  // d (m) and 1/d; garbage in lanes that are not lit
       if (light.type == LightType::directional) {
         l = {F8(light.to_light.x), F8(light.to_light.y), F8(light.to_light.z)};
       } else {
@@ -117,7 +118,8 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
       if (none(lit)) continue;
       F8 attenuation = F8(1.0f);
       if (light.type != LightType::directional) {
-        inv_d = inverse_length(d2);
+        d = sqrt(d2);  // lit lanes have d2 > kGuardLength2; the others are masked below
+        inv_d = F8(1.0f) / d;
         attenuation = inv_d * inv_d;  // 1/d^2
         if (light.inv_range4 > 0.0f) {
           const F8 window = F8(1.0f) - d2 * d2 * F8(light.inv_range4);
@@ -136,10 +138,11 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
       if constexpr (kModel == ShadingModel::phong) {
         x = fms(F8(2.0f) * ndl, ndv, dot(l, v) * inv_d);  // R·V
       } else {
-        const Vec8 h{fma(l.x, inv_d, v.x), fma(l.y, inv_d, v.y), fma(l.z, inv_d, v.z)};
-        const F8 h2 = dot(h, h);
-        const M8 h_ok = h2 > F8(kGuardLength2);
-        x = mask_to_zero(h_ok, (ndl + ndv) / sqrt(select(h_ok, h2, F8(1.0f))));  // N·H, 0 where H = 0
+        // d·H = L·d + V·d: N·H = N·(d·H) / |d·H| needs d but not 1/d (a shorter chain).
+        const Vec8 hd{fma(v.x, d, l.x), fma(v.y, d, l.y), fma(v.z, d, l.z)};
+        const F8 hd2 = dot(hd, hd);
+        const M8 h_ok = hd2 > F8(kGuardLength2) * d2;  // |H|^2 > kGuardLength2
+        x = mask_to_zero(h_ok, dot(n, hd) / sqrt(select(h_ok, hd2, F8(1.0f))));  // N·H, 0 where H = 0
       }
       const F8 lit_attenuation = mask_to_zero(lit, attenuation);
       const F8 diff = mask_to_zero(lit, ndl * attenuation);
