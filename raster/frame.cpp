@@ -20,7 +20,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-constexpr unsigned kInvalidVertex = 1u << 31;  // outcode bit: NaN or inf component
 }  // namespace
 
 FrameStats& FrameStats::operator+=(const FrameStats& o) {
@@ -78,6 +77,7 @@ void Frame::reset() {
   s.draws.clear();
   s.slot_draw.clear();
   s.planes.clear();
+  s.triangles.clear();
   for (auto& bin : s.bins) bin.clear();
   s.stats = FrameStats{};
 }
@@ -115,6 +115,7 @@ void Frame::prepare() {
     std::size_t total = s.slot_draw.size();
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
     s.slot_draw.reserve(total);
+    s.triangles.reserve(total);
     s.planes.reserve(total * static_cast<std::size_t>(stride));
   }
 
@@ -129,15 +130,8 @@ void Frame::prepare() {
     // Vertices: outcode, and the snapped position of those inside every plane.
     screen.resize(num_vertices);
     outcode.resize(num_vertices);
-    for (std::size_t i = 0; i < num_vertices; ++i) {
-      const glm::dvec4 p(draw.positions[i]);
-      const unsigned code = is_finite(p) ? volume.outcode(p) : kInvalidVertex;
-      outcode[i] = code;
-      if (code == 0) {
-        const SnappedVertex v = snap_vertex(p, s.viewport);
-        screen.x[i] = v.x, screen.y[i] = v.y, screen.depth[i] = v.depth, screen.inv_w[i] = v.inv_w;
-      }
-    }
+    classify_and_snap(draw.positions, volume, s.viewport, outcode.data(), screen.x.data(),
+                      screen.y.data(), screen.depth.data(), screen.inv_w.data());
 
     // Triangles in chunks, so that the chunk's set-up results are still in cache when they are
     // copied out. Within a chunk, slots count from 0 in submission order (clipped triangles
@@ -155,7 +149,7 @@ void Frame::prepare() {
           continue;
         }
         const unsigned c0 = outcode[idx[0]], c1 = outcode[idx[1]], c2 = outcode[idx[2]];
-        if ((c0 | c1 | c2) & kInvalidVertex) {
+        if ((c0 | c1 | c2) & kClipInvalid) {
           ++s.stats.triangles_invalid;
           continue;
         }
@@ -164,7 +158,7 @@ void Frame::prepare() {
           continue;
         }
         if ((c0 | c1 | c2) == 0) {
-          batch_index.insert(batch_index.end(), idx, idx + 3);
+          batch_index.push_back(idx[0]), batch_index.push_back(idx[1]), batch_index.push_back(idx[2]);
           batch_slot.push_back(next_slot++);
           continue;
         }
@@ -209,6 +203,8 @@ void Frame::prepare() {
       run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
 
       // Kept triangles in slot order: frame slot, planes, bins.
+      std::size_t planes_end = s.planes.size();
+      s.planes.resize(planes_end + static_cast<std::size_t>(next_slot) * stride);  // trimmed below
       for (uint32_t slot = 0; slot < next_slot; ++slot) {
         if (!keep_slot[slot]) {
           ++s.stats.triangles_culled;
@@ -216,16 +212,35 @@ void Frame::prepare() {
         }
         ++s.stats.triangles_rasterized;
         RasterTriangle& t = scratch.triangles[slot];
-        t.slot = static_cast<uint32_t>(s.slot_draw.size());
+        const uint32_t frame_slot = static_cast<uint32_t>(s.slot_draw.size());
+        t.slot = frame_slot;
         s.slot_draw.push_back(draw_index);
-        const float* planes = &scratch.planes[static_cast<std::size_t>(slot) * stride];
-        s.planes.insert(s.planes.end(), planes, planes + stride);
+        s.triangles.push_back(t);
+        std::copy_n(&scratch.planes[static_cast<std::size_t>(slot) * stride], stride, &s.planes[planes_end]);
+        planes_end += stride;
         if (t.y_begin >= t.y_end) continue;
         const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
         const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
-        for (int ty = ty0; ty <= ty1; ++ty)
-          for (int tx = tx0; tx <= tx1; ++tx) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(t);
+        if (tx0 == tx1 && ty0 == ty1) {
+          s.bins[static_cast<std::size_t>(ty0) * s.tiles_x + tx0].push_back(frame_slot);
+          continue;
+        }
+        // Several tiles: only those with a sample centre on the inner side of all three edges
+        // (the box test is exact, so no tile that the triangle covers a sample of is left out).
+        const EdgeEquations edges = edge_equations(t);
+        for (int ty = ty0; ty <= ty1; ++ty) {
+          const int y0 = std::max<int>(t.y_begin, ty * kTileSize);
+          const int y1 = std::min<int>(t.y_end, (ty + 1) * kTileSize);
+          for (int tx = tx0; tx <= tx1; ++tx) {
+            const int x0 = std::max<int>(t.x_begin, tx * kTileSize);
+            const int x1 = std::min<int>(t.x_end, (tx + 1) * kTileSize);
+            bool outside = false;
+            for (int k = 0; k < 3; ++k) outside |= edge_range(edges, k, x0, x1, y0, y1).max < 0;
+            if (!outside) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(frame_slot);
+          }
+        }
       }
+      s.planes.resize(planes_end);
     }
   }
   s.pending.clear();

@@ -23,8 +23,9 @@
 
 namespace specula::raster {
 
-// What the rasterization pass needs of a triangle, in one cache line: tiles keep copies
-// (Frame::State::bins), and the edge equations are recomputed from the vertices (edge_equations()).
+// What the rasterization pass needs of a triangle, in one cache line: the frame keeps one per
+// slot (Frame::State::triangles, which the tile bins index), and the edge equations are
+// recomputed from the vertices (edge_equations()).
 struct alignas(64) RasterTriangle {
   int32_t x[3], y[3];  // snapped vertices, 24.8, winding normalised (interior E > 0)
   // Samples that can be covered lie in [x_begin, x_end) x [y_begin, y_end), clamped to the grid
@@ -46,16 +47,40 @@ struct EdgeEquations {
   int32_t a[3];  // dE/dX (1/256 sample units of X)
   int32_t b[3];  // dE/dY
 };
+// Edge k's a, b, its start vertex (Xi, Yi) and the top-left bias (0 or 1): E = a (X - Xi) +
+// b (Y - Yi) - bias, which the block path evaluates in int32 near the triangle.
+struct EdgeFromVertex {
+  int32_t a, b, xi, yi, bias;
+};
+inline EdgeFromVertex edge_from_vertex(const RasterTriangle& t, int k) {
+  const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;  // start (k+1)%3, end (k+2)%3
+  const int32_t a = t.y[i] - t.y[j], b = t.x[j] - t.x[i];
+  const bool top_left = a > 0 || (a == 0 && b > 0);
+  return {a, b, t.x[i], t.y[i], top_left ? 0 : 1};
+}
 inline EdgeEquations edge_equations(const RasterTriangle& t) {
   EdgeEquations e;
   for (int k = 0; k < 3; ++k) {
-    const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;  // start (k+1)%3, end (k+2)%3
-    const int32_t a = t.y[i] - t.y[j], b = t.x[j] - t.x[i];
-    const bool top_left = a > 0 || (a == 0 && b > 0);
-    e.a[k] = a, e.b[k] = b;
-    e.c[k] = -(int64_t{a} * t.x[i] + int64_t{b} * t.y[i]) - (top_left ? 0 : 1);
+    const EdgeFromVertex v = edge_from_vertex(t, k);
+    e.a[k] = v.a, e.b[k] = v.b;
+    e.c[k] = -(int64_t{v.a} * v.xi + int64_t{v.b} * v.yi) - v.bias;
   }
   return e;
+}
+
+// The least and greatest value of edge k's E over the sample centres of the box [x0, x1) x
+// [y0, y1) (samples, non-empty): at opposite corners, exact in int64. max < 0: no sample of the
+// box is on the inner side of the edge; min >= 0: every one is.
+struct EdgeRange {
+  int64_t min, max;
+};
+inline EdgeRange edge_range(const EdgeEquations& e, int k, int x0, int x1, int y0, int y1) {
+  const int64_t a = e.a[k], b = e.b[k];
+  const int64_t xl = 256 * int64_t{x0} + 128, xh = 256 * int64_t{x1 - 1} + 128;
+  const int64_t yl = 256 * int64_t{y0} + 128, yh = 256 * int64_t{y1 - 1} + 128;
+  const int64_t ax_lo = a * (a > 0 ? xl : xh), ax_hi = a * (a > 0 ? xh : xl);
+  const int64_t by_lo = b * (b > 0 ? yl : yh), by_hi = b * (b > 0 ? yh : yl);
+  return {e.c[k] + ax_lo + by_lo, e.c[k] + ax_hi + by_hi};
 }
 
 // Per triangle, the float planes the shading pass gathers (kPlaneStride(nv) floats):
