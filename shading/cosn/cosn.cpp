@@ -42,20 +42,26 @@ double sampled_max_error(double n, double (*f)(const Prepared& p, double x), con
     return std::abs(y - reference(x, n));
   };
   // Samples: uniform in x, and log-spaced in 1 - x from 1 down to 2^-26 (where x^n changes
-  // fastest for large n).
-  constexpr int kUniform = 2048, kNearOne = 2048;
-  std::array<double, kUniform + kNearOne + 1> xs;
-  int count = 0;
-  for (int i = 0; i <= kUniform; ++i) xs[count++] = static_cast<double>(i) / kUniform;
-  for (int i = 0; i < kNearOne; ++i) xs[count++] = 1.0 - std::exp2(-26.0 * (i + 0.5) / kNearOne);
-  std::sort(xs.begin(), xs.begin() + count);
+  // fastest for large n), in increasing order. They do not depend on n: made once (auto
+  // prepares every candidate method for every material of every frame).
+  constexpr int kUniform = 2048, kNearOne = 2048, kCount = kUniform + kNearOne + 1;
+  static const std::array<double, kCount> xs = [] {
+    std::array<double, kCount> v;
+    int count = 0;
+    for (int i = 0; i <= kUniform; ++i) v[count++] = static_cast<double>(i) / kUniform;
+    for (int i = 0; i < kNearOne; ++i) v[count++] = 1.0 - std::exp2(-26.0 * (i + 0.5) / kNearOne);
+    std::sort(v.begin(), v.end());
+    return v;
+  }();
+  std::array<double, kCount> errors;
+  for (int i = 0; i < kCount; ++i) errors[i] = err(xs[i]);
   double best = 0.0;
   std::array<int, 4> top{};  // indices of the largest local maxima
   std::array<double, 4> top_err{};
-  for (int i = 0; i < count; ++i) {
-    const double e = err(xs[i]);
+  for (int i = 0; i < kCount; ++i) {
+    const double e = errors[i];
     best = std::max(best, e);
-    const double left = i > 0 ? err(xs[i - 1]) : -1.0, right = i + 1 < count ? err(xs[i + 1]) : -1.0;
+    const double left = i > 0 ? errors[i - 1] : -1.0, right = i + 1 < kCount ? errors[i + 1] : -1.0;
     if (e >= left && e >= right) {
       auto slot = std::min_element(top_err.begin(), top_err.end());
       if (e > *slot) {
@@ -68,7 +74,7 @@ double sampled_max_error(double n, double (*f)(const Prepared& p, double x), con
   for (int t = 0; t < 4; ++t) {
     if (top_err[t] <= 0.0) continue;
     const int i = top[t];
-    double a = xs[std::max(i - 1, 0)], b = xs[std::min(i + 1, count - 1)];
+    double a = xs[std::max(i - 1, 0)], b = xs[std::min(i + 1, kCount - 1)];
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
     double c = b - g * (b - a), d = a + g * (b - a);
     double ec = err(c), ed = err(d);
