@@ -163,6 +163,31 @@ TEST(RasterCoverage, RandomTrianglesMatchOracleSampleForSample) {
   EXPECT_GT(total_samples, 100000u);  // the cases really draw something
 }
 
+// One draw per triangle of `positions` (three vertices each, cull none, draw_id = triangle).
+std::vector<DrawInput> draw_per_triangle(const std::vector<glm::vec4>& positions) {
+  static const uint32_t kCorners[3] = {0, 1, 2};
+  std::vector<DrawInput> draws;
+  for (std::size_t t = 0; t < positions.size() / 3; ++t) {
+    DrawInput d;
+    d.positions = std::span<const glm::vec4>(positions).subspan(3 * t, 3);
+    d.indices = kCorners;
+    d.cull = CullMode::none;
+    d.draw_id = static_cast<uint32_t>(t);
+    draws.push_back(d);
+  }
+  return draws;
+}
+
+// The oracle's samples of `draws` as sorted (draw_id, sample index) pairs, like record_coverage.
+std::vector<std::pair<uint32_t, uint32_t>> oracle_hits(const std::vector<DrawInput>& draws, int width) {
+  std::vector<std::pair<uint32_t, uint32_t>> hits;
+  for (const DrawInput& d : draws)
+    for (const OracleSample& s : oracle_rasterize(d, {width, kH, true}))
+      hits.push_back({d.draw_id, static_cast<uint32_t>(s.y * width + s.x)});
+  std::sort(hits.begin(), hits.end());
+  return hits;
+}
+
 // Small triangles take the int32 block test (raster/block_raster.h), larger ones the span walk;
 // both must match the oracle, in particular at the size limit (vertex boxes of exactly 64 samples
 // and 1/256 sample more), across tile borders, and at a right viewport edge that is not a
@@ -199,25 +224,11 @@ TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
       (extent <= raster::kBlockMaxExtent ? block : span) += 1;
       at_limit += extent == raster::kBlockMaxExtent;
     }
-    std::vector<uint32_t> indices(positions.size());
-    for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<uint32_t>(k);
-    std::vector<DrawInput> draws;
-    for (std::size_t t = 0; t < positions.size() / 3; ++t) {
-      DrawInput d;
-      d.positions = std::span<const glm::vec4>(positions).subspan(3 * t, 3);
-      d.indices = std::span<const uint32_t>(indices).subspan(0, 3);
-      d.cull = CullMode::none;
-      d.draw_id = static_cast<uint32_t>(t);
-      draws.push_back(d);
-    }
+    const std::vector<DrawInput> draws = draw_per_triangle(positions);
     FrameDesc desc;
     desc.width = width, desc.height = kH;
     const auto fast = record_coverage(desc, draws);
-    std::vector<std::pair<uint32_t, uint32_t>> oracle;
-    for (const DrawInput& d : draws)
-      for (const OracleSample& s : oracle_rasterize(d, {width, kH, true}))
-        oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * width + s.x)});
-    std::sort(oracle.begin(), oracle.end());
+    const auto oracle = oracle_hits(draws, width);
     EXPECT_GT(block, 300) << "width " << width;  // both paths really run
     EXPECT_GT(span, 100) << "width " << width;
     if (width == kW) {
@@ -257,25 +268,11 @@ TEST(RasterCoverage, TileCornerTrianglesMatchOracle) {
     }
     for (int k = 0; k < 3; ++k) positions.push_back(from_screen(sx[k], sy[k], 0.0, 1.0));
   }
-  std::vector<uint32_t> indices(positions.size());
-  for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<uint32_t>(k);
-  std::vector<DrawInput> draws;
-  for (std::size_t t = 0; t < positions.size() / 3; ++t) {
-    DrawInput d;
-    d.positions = std::span<const glm::vec4>(positions).subspan(3 * t, 3);
-    d.indices = std::span<const uint32_t>(indices).subspan(0, 3);
-    d.cull = CullMode::none;
-    d.draw_id = static_cast<uint32_t>(t);
-    draws.push_back(d);
-  }
+  const std::vector<DrawInput> draws = draw_per_triangle(positions);
   FrameDesc desc;
   desc.width = kW, desc.height = kH;
   const auto fast = record_coverage(desc, draws);
-  std::vector<std::pair<uint32_t, uint32_t>> oracle;
-  for (const DrawInput& d : draws)
-    for (const OracleSample& s : oracle_rasterize(d, {kW, kH, true}))
-      oracle.push_back({d.draw_id, static_cast<uint32_t>(s.y * kW + s.x)});
-  std::sort(oracle.begin(), oracle.end());
+  const auto oracle = oracle_hits(draws, kW);
   EXPECT_GT(oracle.size(), 200000u);
   ASSERT_EQ(fast.size(), oracle.size());
   for (std::size_t k = 0; k < fast.size(); ++k)
