@@ -84,6 +84,15 @@ RenderOptions options_of(const Config& c) {
   return o;
 }
 
+// An RGBA8 target of the configuration's size over `pixels` (resized here).
+raster::Target rgba8_target(const Config& c, std::vector<uint8_t>& pixels) {
+  pixels.assign(static_cast<size_t>(c.width) * c.height * 4, 0);
+  raster::Target target;
+  target.pixels = pixels.data();
+  target.row_stride_bytes = static_cast<size_t>(c.width) * 4;
+  return target;
+}
+
 // frame/...: whole frames (render_scene: setup + raster + shading + resolve) when `redraw` is
 // false; redraw/...: the scene prepared once (PreparedScene), each iteration draws it again
 // (raster + shading + resolve only) — the low-noise way to time the shading stage.
@@ -92,10 +101,8 @@ void run_frame(benchmark::State& state, Config c, bool redraw) {
   const RenderOptions o = options_of(c);
   std::unique_ptr<PreparedScene> prepared;
   if (redraw) prepared = std::make_unique<PreparedScene>(scene, o);
-  std::vector<uint8_t> pixels(static_cast<size_t>(c.width) * c.height * 4);
-  raster::Target target;
-  target.pixels = pixels.data();
-  target.row_stride_bytes = static_cast<size_t>(c.width) * 4;
+  std::vector<uint8_t> pixels;
+  const raster::Target target = rgba8_target(c, pixels);
   double setup = 0, raster_s = 0, shade = 0, resolve = 0;
   RenderResult last;
   for (auto _ : state) {
@@ -141,10 +148,8 @@ void run_shade_pass(benchmark::State& state, Config c) {
     c.cosn = m;
     prepared.push_back(std::make_unique<PreparedScene>(scene, options_of(c)));
   }
-  std::vector<uint8_t> pixels(static_cast<size_t>(c.width) * c.height * 4);
-  raster::Target target;
-  target.pixels = pixels.data();
-  target.row_stride_bytes = static_cast<size_t>(c.width) * 4;
+  std::vector<uint8_t> pixels;
+  const raster::Target target = rgba8_target(c, pixels);
   std::vector<double> fastest(methods.size(), std::numeric_limits<double>::infinity());
   for (auto _ : state) {
     for (size_t m = 0; m < methods.size(); ++m) {

@@ -80,11 +80,12 @@ Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
   p.bound = detail::pow_exp2_log2_bound_weighted(log_rel, exp_weighted);
   if (p.n >= kShortPathFrom) {
     p.k = 1;
-    const double x0 = short_path_threshold(detail::clamp_exponent(n), log_rel, exp_weighted);
+    const double nc = detail::clamp_exponent(n);
+    const double x0 = short_path_threshold(nc, log_rel, exp_weighted);
     p.c[0] = static_cast<float>(x0);
     // Below x0 the result is 0 where the true value is up to x0^n (a little above 2^-24): that
     // replaces the flush's share of the bound.
-    const double zeroed = std::pow(x0, detail::clamp_exponent(n)) * (1.0 + 1e-9);
+    const double zeroed = std::pow(x0, nc) * (1.0 + 1e-9);
     p.bound += std::max(0.0, zeroed - detail::kFlushError);
   }
   return p;
