@@ -64,6 +64,11 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
     const I8 sx = to_int(((vx * iw * half_x + half_x) + magic) - magic);
     const I8 sy = to_int(((half_y - vy * iw * half_y) + magic) - magic);
     const F8 sd = to_float((vw - vz) * D8(0.5) * iw), sw = to_float(iw);
+    if (count == 8) {
+      code.storeu(reinterpret_cast<int32_t*>(outcode + first));
+      sx.storeu(x + first), sy.storeu(y + first), sd.storeu(depth + first), sw.storeu(inv_w + first);
+      continue;
+    }
     alignas(32) int32_t codes[8], xs[8], ys[8];
     alignas(32) float ds[8], ws[8];
     code.store(codes), sx.store(xs), sy.store(ys), sd.store(ds), sw.store(ws);

@@ -95,154 +95,196 @@ void Frame::add_draw(const DrawInput& draw) {
   state_->pending.push_back(draw);
 }
 
+namespace {
+
+// Stage 1 for one draw: its triangles eight at a time, straight into the frame's arrays.
+class DrawSetup {
+ public:
+  DrawSetup(Frame::State& s, const DrawInput& draw, const ClipVolume& volume, std::size_t& used)
+      : s_(s), draw_(draw), volume_(volume), used_(used), nv_(s.desc.num_varyings),
+        stride_(plane_stride(nv_)),
+        setup_{s.viewport, draw.cull, draw.front_ccw, static_cast<uint32_t>(s.draws.size() - 1),
+               draw.needs_discard} {}
+
+  void run() {
+    PrepareScratch& scratch = s_.scratch;
+    const std::size_t num_vertices = draw_.positions.size();
+    const std::size_t num_triangles = draw_.indices.size() / 3;
+    // Vertices: outcode, and the snapped position of those inside every plane.
+    scratch.screen.resize(num_vertices);
+    scratch.outcode.resize(num_vertices);
+    classify_and_snap(draw_.positions, volume_, s_.viewport, scratch.outcode.data(),
+                      scratch.screen.x.data(), scratch.screen.y.data(), scratch.screen.depth.data(),
+                      scratch.screen.inv_w.data());
+    const SetupVertices screen = scratch.screen.view(nv_, draw_.varyings.data());
+    const int32_t* outcode = reinterpret_cast<const int32_t*>(scratch.outcode.data());
+    // Vertex indices are gathered as int32 (positions.size() < 2^31): an index >= 2^31 reads as
+    // negative, so (i >= 0 && i < n) is the unsigned test i < n.
+    const I8 n(static_cast<int32_t>(num_vertices));
+    const I8 step3 = I8::step() * I8(3);
+    auto in_range = [&](I8 i) { return (i >= I8(0)) & (i < n); };
+    for (std::size_t t0 = 0; t0 < num_triangles; t0 += 8) {
+      const M8 lanes = M8::first(static_cast<int>(std::min<std::size_t>(8, num_triangles - t0)));
+      const int32_t* index = reinterpret_cast<const int32_t*>(&draw_.indices[3 * t0]);
+      const I8 i0 = gather_masked(index, step3, lanes, I8(0));
+      const I8 i1 = gather_masked(index, step3 + I8(1), lanes, I8(0));
+      const I8 i2 = gather_masked(index, step3 + I8(2), lanes, I8(0));
+      const M8 valid = lanes & in_range(i0) & in_range(i1) & in_range(i2);
+      const I8 c0 = gather_masked(outcode, i0, valid, I8(0)), c1 = gather_masked(outcode, i1, valid, I8(0)),
+               c2 = gather_masked(outcode, i2, valid, I8(0));
+      const I8 any_out = c0 | c1 | c2, all_out = c0 & c1 & c2;
+      // kClipInvalid is the sign bit.
+      const M8 invalid = andnot(lanes, valid) | (valid & (any_out < I8(0)));
+      const M8 ok = andnot(valid, invalid);
+      const M8 outside = ok & (all_out != I8(0));  // entirely outside one plane
+      const M8 inside = ok & (any_out == I8(0));
+      const M8 clip = andnot(andnot(ok, outside), inside);
+      s_.stats.triangles_invalid += count(invalid);
+      s_.stats.triangles_culled += count(outside);
+      if (none(clip)) {
+        emit(screen, i0, i1, i2, inside);
+        continue;
+      }
+      // Clipped triangles' pieces take their place in submission order.
+      unsigned inside_bits = inside.bits(), clip_bits = clip.bits();
+      for (; clip_bits != 0; clip_bits &= clip_bits - 1) {
+        const int lane = __builtin_ctz(clip_bits);
+        const unsigned before = (1u << lane) - 1;
+        emit(screen, i0, i1, i2, M8::from_bits(inside_bits & before));
+        inside_bits &= ~before;
+        clip_and_emit(&draw_.indices[3 * (t0 + lane)]);
+      }
+      emit(screen, i0, i1, i2, M8::from_bits(inside_bits));
+    }
+  }
+
+ private:
+  // Sets up the triangles of `active` and gives the kept ones the frame's next slots and bins.
+  void emit(const SetupVertices& vertices, I8 i0, I8 i1, I8 i2, M8 active) {
+    const int candidates = count(active);
+    if (candidates == 0) return;
+    if (used_ + candidates > s_.triangles.size()) grow(used_ + candidates);
+    RasterTriangle* out = &s_.triangles[used_];
+    const unsigned kept_bits = setup_triangles(vertices, i0, i1, i2, active, setup_,
+                                               static_cast<uint32_t>(used_), out,
+                                               &s_.planes[used_ * stride_]);
+    const int kept = __builtin_popcount(kept_bits);
+    s_.stats.triangles_culled += candidates - kept;
+    s_.stats.triangles_rasterized += kept;
+    std::fill_n(&s_.slot_draw[used_], kept, setup_.draw);
+    for (int r = 0; r < kept; ++r) bin(out[r]);
+    used_ += kept;
+  }
+
+  // Room for `need` slots (only clipping can need more than prepare() sized for).
+  void grow(std::size_t need) {
+    need = std::max(need, 2 * s_.triangles.size());
+    s_.triangles.resize(need);
+    s_.planes.resize(need * stride_ + kPlaneSlack);
+    s_.slot_draw.resize(need);
+  }
+
+  void clip_and_emit(const uint32_t* idx) {
+    ++s_.stats.triangles_clipped;
+    unsigned planes = 0;
+    ClipVertex corner[3];
+    for (int k = 0; k < 3; ++k) {
+      planes |= s_.scratch.outcode[idx[k]];
+      corner[k].position = glm::dvec4(draw_.positions[idx[k]]);
+      for (int j = 0; j < nv_; ++j)
+        corner[k].attribute[j] = draw_.varyings[static_cast<std::size_t>(idx[k]) * nv_ + j];
+    }
+    ClipVertex poly[kMaxClipVertices];
+    const int n = clip_triangle(volume_, corner, nv_, planes, poly);
+    if (n == 0) {
+      ++s_.stats.triangles_culled;
+      return;
+    }
+    // The polygon as a fan (0, i+1, i+2): at most kMaxClipVertices - 2 = 8 pieces, one batch.
+    static_assert(kMaxClipVertices - 2 <= 8);
+    ScreenVertices& clipped = s_.scratch.clipped;
+    clipped.resize(0);
+    clipped.varyings.clear();
+    for (int i = 0; i < n; ++i) {
+      clipped.push(snap_vertex(poly[i].position, s_.viewport));
+      for (int j = 0; j < nv_; ++j) clipped.varyings.push_back(static_cast<float>(poly[i].attribute[j]));
+    }
+    emit(clipped.view(nv_, clipped.varyings.data()), I8(0), I8::step() + I8(1), I8::step() + I8(2),
+         M8::first(n - 2));
+  }
+
+  // The bins of the tiles the triangle may cover a sample of.
+  void bin(const RasterTriangle& t) {
+    if (t.y_begin >= t.y_end) return;
+    const uint32_t slot = t.slot;
+    // The sample box is in [0, 16384] and not empty: unsigned division is a shift.
+    auto tile_of = [](int v) { return static_cast<int>(static_cast<unsigned>(v) / kTileSize); };
+    const int tx0 = tile_of(t.x_begin), tx1 = tile_of(t.x_end - 1);
+    const int ty0 = tile_of(t.y_begin), ty1 = tile_of(t.y_end - 1);
+    auto push = [&](int tx, int ty) { s_.bins[static_cast<std::size_t>(ty) * s_.tiles_x + tx].push_back(slot); };
+    // One row or column of tiles: the triangle spans its box, so it crosses every tile border
+    // inside it and reaches into each of these tiles (bins may hold a triangle that covers no
+    // sample of the tile; the raster pass tests every sample exactly).
+    if (ty0 == ty1) {
+      for (int tx = tx0; tx <= tx1; ++tx) push(tx, ty0);
+      return;
+    }
+    if (tx0 == tx1) {
+      for (int ty = ty0; ty <= ty1; ++ty) push(tx0, ty);
+      return;
+    }
+    // Several rows and columns: only the tiles with a sample centre on the inner side of all
+    // three edges (the box test is exact, so no tile that the triangle covers a sample of is left
+    // out; it drops the corner tiles a thin triangle passes by).
+    const EdgeEquations edges = edge_equations(t);
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      const int y0 = std::max<int>(t.y_begin, ty * kTileSize);
+      const int y1 = std::min<int>(t.y_end, (ty + 1) * kTileSize);
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        const int x0 = std::max<int>(t.x_begin, tx * kTileSize);
+        const int x1 = std::min<int>(t.x_end, (tx + 1) * kTileSize);
+        bool outside = false;
+        for (int k = 0; k < 3; ++k) outside |= edge_range(edges, k, x0, x1, y0, y1).max < 0;
+        if (!outside) push(tx, ty);
+      }
+    }
+  }
+
+  Frame::State& s_;
+  const DrawInput& draw_;
+  const ClipVolume& volume_;
+  std::size_t& used_;  // slots taken in the frame
+  const int nv_, stride_;
+  const SetupDraw setup_;
+};
+
+}  // namespace
+
 void Frame::prepare() {
   const auto t0 = std::chrono::steady_clock::now();
   State& s = *state_;
-  const int nv = s.desc.num_varyings;
-  const int stride = plane_stride(nv);
+  const std::size_t stride = static_cast<std::size_t>(plane_stride(s.desc.num_varyings));
   const ClipVolume volume(s.viewport, s.desc.far_plane);
-  // Scratch kept in State: a frame drawn again (Frame::reset) allocates and page-faults nothing.
-  PrepareScratch& scratch = s.scratch;
-  ScreenVertices &screen = scratch.screen, &clipped = scratch.clipped;
-  auto& outcode = scratch.outcode;
-  auto &batch_index = scratch.batch_index, &batch_slot = scratch.batch_slot;
-  auto &clip_index = scratch.clip_index, &clip_slot = scratch.clip_slot;
-  auto& keep_slot = scratch.keep_slot;
-  // Room for every triangle up front (only clipping can add more): growing per draw copied the
-  // arrays and faulted in fresh pages again and again (1M-triangle scenes, 50 draws). Reserved,
-  // not touched: only kept triangles' pages are ever faulted in.
+  // The frame's per-slot arrays sized for every triangle up front (only clipping can add more),
+  // written in place by setup and trimmed to the slots used at the end. Not zeroed
+  // (UninitializedVector) and kept between frames (Frame::reset): a frame drawn again allocates
+  // and page-faults nothing, and only kept triangles' pages are ever touched.
+  std::size_t used = s.triangles.size();
   {
-    std::size_t total = s.slot_draw.size();
+    std::size_t total = used;
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
-    s.slot_draw.reserve(total);
-    s.triangles.reserve(total);
-    s.planes.reserve(total * static_cast<std::size_t>(stride));
+    s.slot_draw.resize(total);
+    s.triangles.resize(total);
+    s.planes.resize(total * stride + kPlaneSlack);
   }
-
   for (const DrawInput& draw : s.pending) {
-    const uint32_t draw_index = static_cast<uint32_t>(s.draws.size());
     s.draws.push_back({draw.draw_id, draw.needs_discard});
-    const std::size_t num_vertices = draw.positions.size();
-    const std::size_t num_triangles = draw.indices.size() / 3;
-    s.stats.triangles_in += num_triangles;
-    const SetupDraw setup{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard};
-
-    // Vertices: outcode, and the snapped position of those inside every plane.
-    screen.resize(num_vertices);
-    outcode.resize(num_vertices);
-    classify_and_snap(draw.positions, volume, s.viewport, outcode.data(), screen.x.data(),
-                      screen.y.data(), screen.depth.data(), screen.inv_w.data());
-
-    // Triangles in chunks, so that the chunk's set-up results are still in cache when they are
-    // copied out. Within a chunk, slots count from 0 in submission order (clipped triangles
-    // become fans of pieces); kept triangles then get the frame's next slots, culled ones none.
-    constexpr std::size_t kChunk = 1024;
-    for (std::size_t chunk = 0; chunk < num_triangles; chunk += kChunk) {
-      batch_index.clear(), batch_slot.clear(), clip_index.clear(), clip_slot.clear();
-      clipped.resize(0);
-      clipped.varyings.clear();
-      uint32_t next_slot = 0;
-      for (std::size_t t = chunk; t < std::min(num_triangles, chunk + kChunk); ++t) {
-        const uint32_t* idx = &draw.indices[3 * t];
-        if (idx[0] >= num_vertices || idx[1] >= num_vertices || idx[2] >= num_vertices) {
-          ++s.stats.triangles_invalid;
-          continue;
-        }
-        const unsigned c0 = outcode[idx[0]], c1 = outcode[idx[1]], c2 = outcode[idx[2]];
-        if ((c0 | c1 | c2) & kClipInvalid) {
-          ++s.stats.triangles_invalid;
-          continue;
-        }
-        if (c0 & c1 & c2) {  // entirely outside one plane
-          ++s.stats.triangles_culled;
-          continue;
-        }
-        if ((c0 | c1 | c2) == 0) {
-          batch_index.push_back(idx[0]), batch_index.push_back(idx[1]), batch_index.push_back(idx[2]);
-          batch_slot.push_back(next_slot++);
-          continue;
-        }
-        ++s.stats.triangles_clipped;
-        ClipVertex corner[3];
-        for (int k = 0; k < 3; ++k) {
-          corner[k].position = glm::dvec4(draw.positions[idx[k]]);
-          for (int j = 0; j < nv; ++j)
-            corner[k].attribute[j] = draw.varyings[static_cast<std::size_t>(idx[k]) * nv + j];
-        }
-        ClipVertex poly[kMaxClipVertices];
-        const int n = clip_triangle(volume, corner, nv, c0 | c1 | c2, poly);
-        if (n == 0) {
-          ++s.stats.triangles_culled;
-          continue;
-        }
-        const uint32_t first = static_cast<uint32_t>(clipped.x.size());
-        for (int i = 0; i < n; ++i) {
-          clipped.push(snap_vertex(poly[i].position, s.viewport));
-          for (int j = 0; j < nv; ++j) clipped.varyings.push_back(static_cast<float>(poly[i].attribute[j]));
-        }
-        for (int i = 1; i + 1 < n; ++i) {
-          clip_index.insert(clip_index.end(), {first, first + i, first + i + 1});
-          clip_slot.push_back(next_slot++);
-        }
-      }
-
-      // Setup, eight at a time, into the chunk's scratch.
-      scratch.triangles.resize(next_slot);
-      scratch.planes.resize(static_cast<std::size_t>(next_slot) * stride);
-      keep_slot.assign(next_slot, 0);
-      auto run = [&](const SetupVertices& vertices, const std::vector<uint32_t>& index,
-                     const std::vector<uint32_t>& slot) {
-        for (std::size_t i = 0; i < slot.size(); i += 8) {
-          const int count = static_cast<int>(std::min<std::size_t>(8, slot.size() - i));
-          const unsigned bits = setup_triangles(vertices, &index[3 * i], &slot[i], count, setup,
-                                                scratch.triangles.data(), scratch.planes.data());
-          for (int k = 0; k < count; ++k) keep_slot[slot[i + k]] = (bits >> k) & 1u;
-        }
-      };
-      run(screen.view(nv, draw.varyings.data()), batch_index, batch_slot);
-      run(clipped.view(nv, clipped.varyings.data()), clip_index, clip_slot);
-
-      // Kept triangles in slot order: frame slot, planes, bins.
-      std::size_t planes_end = s.planes.size();
-      s.planes.resize(planes_end + static_cast<std::size_t>(next_slot) * stride);  // trimmed below
-      for (uint32_t slot = 0; slot < next_slot; ++slot) {
-        if (!keep_slot[slot]) {
-          ++s.stats.triangles_culled;
-          continue;
-        }
-        ++s.stats.triangles_rasterized;
-        RasterTriangle& t = scratch.triangles[slot];
-        const uint32_t frame_slot = static_cast<uint32_t>(s.slot_draw.size());
-        t.slot = frame_slot;
-        s.slot_draw.push_back(draw_index);
-        s.triangles.push_back(t);
-        std::copy_n(&scratch.planes[static_cast<std::size_t>(slot) * stride], stride, &s.planes[planes_end]);
-        planes_end += stride;
-        if (t.y_begin >= t.y_end) continue;
-        const int tx0 = t.x_begin / kTileSize, tx1 = (t.x_end - 1) / kTileSize;
-        const int ty0 = t.y_begin / kTileSize, ty1 = (t.y_end - 1) / kTileSize;
-        if (tx0 == tx1 && ty0 == ty1) {
-          s.bins[static_cast<std::size_t>(ty0) * s.tiles_x + tx0].push_back(frame_slot);
-          continue;
-        }
-        // Several tiles: only those with a sample centre on the inner side of all three edges
-        // (the box test is exact, so no tile that the triangle covers a sample of is left out).
-        const EdgeEquations edges = edge_equations(t);
-        for (int ty = ty0; ty <= ty1; ++ty) {
-          const int y0 = std::max<int>(t.y_begin, ty * kTileSize);
-          const int y1 = std::min<int>(t.y_end, (ty + 1) * kTileSize);
-          for (int tx = tx0; tx <= tx1; ++tx) {
-            const int x0 = std::max<int>(t.x_begin, tx * kTileSize);
-            const int x1 = std::min<int>(t.x_end, (tx + 1) * kTileSize);
-            bool outside = false;
-            for (int k = 0; k < 3; ++k) outside |= edge_range(edges, k, x0, x1, y0, y1).max < 0;
-            if (!outside) s.bins[static_cast<std::size_t>(ty) * s.tiles_x + tx].push_back(frame_slot);
-          }
-        }
-      }
-      s.planes.resize(planes_end);
-    }
+    s.stats.triangles_in += draw.indices.size() / 3;
+    DrawSetup(s, draw, volume, used).run();
   }
+  s.slot_draw.resize(used);
+  s.triangles.resize(used);
+  s.planes.resize(used * stride);
   s.pending.clear();
   s.stats.setup_seconds += seconds_since(t0);
 }

@@ -37,13 +37,9 @@ struct ScreenVertices {
 
 // Frame::prepare()'s per-draw working arrays, kept between draws and frames for their capacity.
 struct PrepareScratch {
-  ScreenVertices screen, clipped;
+  ScreenVertices screen;   // the draw's vertices
+  ScreenVertices clipped;  // the polygon of the triangle being clipped
   UninitializedVector<unsigned> outcode;  // per vertex
-  std::vector<uint32_t> batch_index, batch_slot, clip_index, clip_slot;
-  std::vector<uint8_t> keep_slot;  // by slot within the chunk
-  // Set-up triangles and their planes for one chunk of a draw, by slot within the chunk.
-  UninitializedVector<RasterTriangle> triangles;
-  UninitializedVector<float> planes;
 };
 
 struct Frame::State {
@@ -54,7 +50,7 @@ struct Frame::State {
   std::vector<DrawRecord> draws;      // by draw index (submission order)
   // Set-up triangles by slot: the kept ones in submission order (clipped pieces in place of their
   // triangle); culled triangles take no slot.
-  std::vector<uint32_t> slot_draw;    // draw index per slot
+  UninitializedVector<uint32_t> slot_draw;  // draw index per slot
   UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
   UninitializedVector<RasterTriangle> triangles;  // by slot
   // Per tile (row-major): the slots of the triangles that touch it, in submission order (4 bytes

@@ -1,26 +1,11 @@
 // Eight-wide triangle setup (see triangle_setup.h for sources and formats).
 #include "raster/triangle_setup.h"
 
-#include <algorithm>
-
-#include "raster/fixed_point.h"
-#include "shading/lanes.h"
+#include <cstddef>
 
 namespace specula::raster {
 
 namespace {
-
-// The rows a horizontal edge (a == 0) admits: b*(256y + 128) + c >= 0, returned as [begin, end).
-void horizontal_edge_rows(int64_t b, int64_t c, int32_t& y_begin, int32_t& y_end) {
-  const int64_t n = 128 * b + c;
-  if (b > 0) {
-    const int64_t first = -floor_div(n, 256 * b);
-    if (first > y_begin) y_begin = static_cast<int32_t>(std::min<int64_t>(first, y_end));
-  } else {
-    const int64_t end = floor_div(n, -256 * b) + 1;
-    if (end < y_end) y_end = static_cast<int32_t>(std::max<int64_t>(end, y_begin));
-  }
-}
 
 // Plane gradient of a value with vertex values f0, f1, f2: (d/dx, d/dy) per sample, from the
 // vertex offsets dx1, dy1, dx2, dy2 (samples) and 1/det.
@@ -30,19 +15,43 @@ inline void plane(D8 f0, D8 f1, D8 f2, D8 dx1, D8 dy1, D8 dx2, D8 dy2, D8 inv_de
   fy = to_float((d2 * dx1 - d1 * dx2) * inv_det);
 }
 
+// The rows that edge k's horizontal case (a = 0, edge from (Xi, Y) to (Xj, Y), b = Xj - Xi != 0)
+// admits, narrowing [y_begin, y_end) where a == 0: E = b (256y + 128 - Y) - bias >= 0 (24.8 units).
+//   b > 0 (a top edge, bias 0): 256y + 128 >= Y, first row ceil((Y - 128) / 256) = (Y + 127) >> 8;
+//   b < 0 (bias 1, so E = 0 fails): 256y + 128 < Y, last row floor((Y - 129) / 256).
+// Exact in int32 (|Y| <= 2^23 + 1), the same rows as the int64 edge test at every row.
+inline void horizontal_edge_rows(I8 yi, I8 yj, I8 b, I8& y_begin, I8& y_end) {
+  const M8 horizontal = yi == yj;
+  const I8 first = min((yi + I8(127)) >> kSubpixelBits, y_end);
+  const I8 end = max(((yi - I8(129)) >> kSubpixelBits) + I8(1), y_begin);
+  y_begin = select(horizontal & (b > I8(0)), max(y_begin, first), y_begin);
+  y_end = select(horizontal & (b < I8(0)), min(y_end, end), y_end);
+}
+
+// Writes eight 8-float rows, one per lane (m[f] holds field f of every lane), to out + r * stride
+// for the r-th lane of `keep` (so kept lanes land without gaps). Transposes m in place.
+inline void store_rows(F8 m[8], unsigned keep, float* out, std::size_t stride) {
+  transpose8(m);
+  if (keep == 0xffu) {
+    for (int i = 0; i < 8; ++i) m[i].storeu(out + i * stride);
+    return;
+  }
+  for (std::size_t r = 0; keep != 0; keep &= keep - 1, ++r)
+    m[__builtin_ctz(keep)].storeu(out + r * stride);
+}
+
+// The row layout below.
+static_assert(offsetof(RasterTriangle, x_begin) == 24 && offsetof(RasterTriangle, y_begin) == 28 &&
+              offsetof(RasterTriangle, z0) == 32 && offsetof(RasterTriangle, draw) == 44 &&
+              offsetof(RasterTriangle, discard) == 48 && offsetof(RasterTriangle, slot) == 52);
+
 }  // namespace
 
-unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const uint32_t* slot,
-                         int count, const SetupDraw& draw, RasterTriangle* raster, float* planes) {
-  alignas(32) int32_t i0s[8], i1s[8], i2s[8];
-  for (int i = 0; i < 8; ++i) {
-    const int t = i < count ? i : 0;  // pad with a real triangle; its lanes are dropped
-    i0s[i] = static_cast<int32_t>(index[3 * t]);
-    i1s[i] = static_cast<int32_t>(index[3 * t + 1]);
-    i2s[i] = static_cast<int32_t>(index[3 * t + 2]);
-  }
-  const I8 i0 = I8::load(i0s);
-  I8 i1 = I8::load(i1s), i2 = I8::load(i2s);
+unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
+                         const SetupDraw& draw, uint32_t first_slot, RasterTriangle* raster,
+                         float* planes) {
+  if (none(active)) return 0;
+  i0 = select(active, i0, I8(0)), i1 = select(active, i1, I8(0)), i2 = select(active, i2, I8(0));
   const I8 X0 = gather(v.x, i0), Y0 = gather(v.y, i0);
   I8 X1 = gather(v.x, i1), Y1 = gather(v.y, i1), X2 = gather(v.x, i2), Y2 = gather(v.y, i2);
 
@@ -51,7 +60,7 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   const D8 area = D8(X1 - X0) * D8(Y2 - Y0) - D8(X2 - X0) * D8(Y1 - Y0);
   const M8 negative = area < D8(0.0), positive = area > D8(0.0);
   const M8 front = draw.front_ccw ? negative : positive;
-  M8 keep = M8::first(count) & (negative | positive);
+  M8 keep = active & (negative | positive);
   if (draw.cull == CullMode::back) keep &= front;
   if (draw.cull == CullMode::front) keep = andnot(keep, front);
   if (none(keep)) return 0;
@@ -68,10 +77,14 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   // Sample box: centres 256x + 128 in [min X, max X], clamped to the grid (>> is floor).
   const I8 x_begin = max(I8(0), (min(X0, min(X1, X2)) + I8(127)) >> kSubpixelBits);
   const I8 x_end = min(I8(draw.viewport.width), ((max(X0, max(X1, X2)) - I8(128)) >> kSubpixelBits) + I8(1));
-  const I8 y_begin = max(I8(0), (min(Y0, min(Y1, Y2)) + I8(127)) >> kSubpixelBits);
-  const I8 y_end = min(I8(draw.viewport.height), ((max(Y0, max(Y1, Y2)) - I8(128)) >> kSubpixelBits) + I8(1));
+  I8 y_begin = max(I8(0), (min(Y0, min(Y1, Y2)) + I8(127)) >> kSubpixelBits);
+  I8 y_end = min(I8(draw.viewport.height), ((max(Y0, max(Y1, Y2)) - I8(128)) >> kSubpixelBits) + I8(1));
   keep &= (x_begin < x_end) & (y_begin < y_end);
   if (none(keep)) return 0;
+  // Rows of horizontal edges are exact here (edges k = 1->2, 2->0, 0->1; b = Xj - Xi).
+  horizontal_edge_rows(Y1, Y2, X2 - X1, y_begin, y_end);
+  horizontal_edge_rows(Y2, Y0, X0 - X2, y_begin, y_end);
+  horizontal_edge_rows(Y0, Y1, X1 - X0, y_begin, y_end);
 
   // Planes relative to vertex 0, in samples: det = dx1 dy2 - dx2 dy1 = area / 65536 (> 0).
   const float kInvOne = 1.0f / kSubpixelOne;
@@ -84,57 +97,51 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
   F8 zx, zy, qx, qy;
   plane(D8(d0), D8(d1), D8(d2), dx1, dy1, dx2, dy2, inv_det, zx, zy);
   plane(D8(q0), D8(q1), D8(q2), dx1, dy1, dx2, dy2, inv_det, qx, qy);
-  const F8 x0f = to_float(X0) * F8(kInvOne), y0f = to_float(Y0) * F8(kInvOne);
-
-  // The edge equations are not stored: the raster pass derives them from the vertices.
-  alignas(32) int32_t vx[3][8], vy[3][8], xb[8], xe[8], yb[8], ye[8];
-  X0.store(vx[0]), X1.store(vx[1]), X2.store(vx[2]), Y0.store(vy[0]), Y1.store(vy[1]), Y2.store(vy[2]);
-  alignas(32) float x0s[8], y0s[8], z0s[8], zxs[8], zys[8], q0s[8], qxs[8], qys[8], fronts[8];
-  x_begin.store(xb), x_end.store(xe), y_begin.store(yb), y_end.store(ye);
-  x0f.store(x0s), y0f.store(y0s), d0.store(z0s), zx.store(zxs), zy.store(zys);
-  q0.store(q0s), qx.store(qxs), qy.store(qys);
-  select(front, F8(1.0f), F8(0.0f)).store(fronts);
-
-  const int nv = v.num_varyings, stride = plane_stride(nv);
   const unsigned keep_bits = keep.bits();
-  for (int i = 0; i < count; ++i) {
-    if (!((keep_bits >> i) & 1u)) continue;
-    RasterTriangle& t = raster[slot[i]];
-    for (int k = 0; k < 3; ++k) t.x[k] = vx[k][i], t.y[k] = vy[k][i];
-    int32_t y_begin = yb[i], y_end = ye[i];
-    if (t.y[0] == t.y[1] || t.y[1] == t.y[2] || t.y[2] == t.y[0]) {  // a horizontal edge
-      const EdgeEquations e = edge_equations(t);
-      for (int k = 0; k < 3; ++k)
-        if (e.a[k] == 0) horizontal_edge_rows(e.b[k], e.c[k], y_begin, y_end);
+
+  // RasterTriangle rows: dwords 0-7 vertices and the sample box (int16 pairs, low half first:
+  // both in [0, 16384]), 8-15 depth plane, draw, discard, slot (written after) and padding.
+  {
+    F8 row[8] = {as_float(X0), as_float(X1), as_float(X2), as_float(Y0), as_float(Y1), as_float(Y2),
+                 as_float(x_begin | (x_end << 16)), as_float(y_begin | (y_end << 16))};
+    float* out = reinterpret_cast<float*>(raster);
+    store_rows(row, keep_bits, out, sizeof(RasterTriangle) / sizeof(float));
+    const F8 draw_index = as_float(I8(static_cast<int32_t>(draw.draw)));
+    const F8 discard = as_float(I8(draw.discard ? 1 : 0));
+    F8 rest[8] = {d0, zx, zy, draw_index, discard, F8(0.0f), F8(0.0f), F8(0.0f)};
+    if (keep_bits == 0xffu) {
+      rest[5] = as_float(I8(static_cast<int32_t>(first_slot)) + I8::step());
     }
-    // In [0, 16384] (the sample box is clamped to the grid): int16.
-    t.x_begin = static_cast<int16_t>(xb[i]), t.x_end = static_cast<int16_t>(xe[i]);
-    t.y_begin = static_cast<int16_t>(y_begin), t.y_end = static_cast<int16_t>(y_end);
-    t.z0 = z0s[i], t.zx = zxs[i], t.zy = zys[i];
-    t.draw = draw.draw;
-    t.discard = draw.discard ? 1u : 0u;
-    float* p = planes + static_cast<std::size_t>(slot[i]) * stride;
-    p[kPlaneX0] = x0s[i], p[kPlaneY0] = y0s[i], p[kPlaneFront] = fronts[i];
-    p[kPlaneDepth] = z0s[i], p[kPlaneDepth + 1] = zxs[i], p[kPlaneDepth + 2] = zys[i];
-    p[kPlaneInvW] = q0s[i], p[kPlaneInvW + 1] = qxs[i], p[kPlaneInvW + 2] = qys[i];
+    store_rows(rest, keep_bits, out + 8, sizeof(RasterTriangle) / sizeof(float));
+    if (keep_bits != 0xffu) {
+      const int kept = __builtin_popcount(keep_bits);
+      for (int r = 0; r < kept; ++r) raster[r].slot = first_slot + static_cast<uint32_t>(r);
+    }
   }
 
+  // Plane records (layout in triangle_setup.h), written eight floats at a time; the last chunk of
+  // a record runs up to 7 floats past its end, into the next record (written after it: chunks go
+  // last first) or the slack after the array (kPlaneSlack).
+  const int nv = v.num_varyings, stride = plane_stride(nv);
+  F8 field[plane_stride(kMaxVaryings) + 7];
+  field[kPlaneX0] = to_float(X0) * F8(kInvOne), field[kPlaneY0] = to_float(Y0) * F8(kInvOne);
+  field[kPlaneFront] = select(front, F8(1.0f), F8(0.0f));
+  field[kPlaneDepth] = d0, field[kPlaneDepth + 1] = zx, field[kPlaneDepth + 2] = zy;
+  field[kPlaneInvW] = q0, field[kPlaneInvW + 1] = qx, field[kPlaneInvW + 2] = qy;
   // a/w planes, one varying at a time.
   for (int j = 0; j < nv; ++j) {
     const I8 jj(j), n(nv);
     const F8 a0 = gather(v.varyings, i0 * n + jj), a1 = gather(v.varyings, i1 * n + jj),
              a2 = gather(v.varyings, i2 * n + jj);
     const D8 f0 = D8(a0) * D8(q0), f1 = D8(a1) * D8(q1), f2 = D8(a2) * D8(q2);
-    F8 fx, fy;
-    plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, fx, fy);
-    alignas(32) float f0s[8], fxs[8], fys[8];
-    to_float(f0).store(f0s), fx.store(fxs), fy.store(fys);
-    for (int i = 0; i < count; ++i) {
-      if (!((keep_bits >> i) & 1u)) continue;
-      float* p = planes + static_cast<std::size_t>(slot[i]) * stride + kPlaneVaryings + 3 * j;
-      p[0] = f0s[i], p[1] = fxs[i], p[2] = fys[i];
-    }
+    F8* f = &field[kPlaneVaryings + 3 * j];
+    f[0] = to_float(f0);
+    plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, f[1], f[2]);
   }
+  const int chunks = (stride + 7) / 8;
+  for (int i = stride; i < 8 * chunks; ++i) field[i] = F8(0.0f);
+  for (int c = chunks - 1; c >= 0; --c)
+    store_rows(&field[8 * c], keep_bits, planes + 8 * c, static_cast<std::size_t>(stride));
   return keep_bits;
 }
 

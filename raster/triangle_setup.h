@@ -20,6 +20,7 @@
 
 #include "raster/frame.h"
 #include "raster/snap.h"
+#include "shading/lanes.h"
 
 namespace specula::raster {
 
@@ -35,7 +36,7 @@ struct alignas(64) RasterTriangle {
                       // vertex 0 (x0, y0) = (x[0], y[0]) / 256 in samples (exact in float)
   uint32_t draw;      // index of the draw in the frame
   uint32_t discard;   // 1: the draw's shader discards (evaluated in the raster pass)
-  uint32_t slot;      // the triangle's slot in the frame (planes, draw), set when binned
+  uint32_t slot;      // the triangle's slot in the frame (planes, draw)
 };
 static_assert(sizeof(RasterTriangle) == 64, "a bin entry is one cache line");
 
@@ -89,6 +90,8 @@ inline EdgeRange edge_range(const EdgeEquations& e, int k, int x0, int x1, int y
 inline constexpr int kPlaneX0 = 0, kPlaneY0 = 1, kPlaneFront = 2, kPlaneDepth = 3, kPlaneInvW = 6,
                      kPlaneVaryings = 9;
 inline constexpr int plane_stride(int num_varyings) { return kPlaneVaryings + 3 * num_varyings; }
+// Floats setup_triangles() may write past the last plane record.
+inline constexpr int kPlaneSlack = 7;
 
 // Post-transform vertices a batch reads (indexed by the triangle's vertex indices).
 struct SetupVertices {
@@ -108,10 +111,15 @@ struct SetupDraw {
   bool discard = false;
 };
 
-// Sets up `count` (1..8) triangles whose vertex indices are index[3i..3i+2] and writes triangle i
-// to raster[slot[i]] and planes[slot[i] * plane_stride] (all but RasterTriangle::slot). Returns a bit per triangle that was kept
-// (not culled by facing, zero area or an empty sample box); the others' outputs are unspecified.
-unsigned setup_triangles(const SetupVertices& vertices, const uint32_t* index, const uint32_t* slot,
-                         int count, const SetupDraw& draw, RasterTriangle* raster, float* planes);
+// Sets up the triangles of the lanes in `active`, whose vertex indices into `vertices` are i0, i1,
+// i2 (index 0 must be a vertex when any lane is active; other lanes' indices are not read). The
+// kept ones (not culled by facing, zero area or an empty sample box) are written in lane order
+// without gaps, straight into the frame's arrays: kept triangle r to raster[r] (with
+// RasterTriangle::slot = first_slot + r) and planes[r * plane_stride]. Returns a bit per lane that
+// was kept. Writes whole 32-byte rows: raster and planes need room for every lane in `active`, and
+// planes kPlaneSlack floats more (a record's last row may run past it).
+unsigned setup_triangles(const SetupVertices& vertices, I8 i0, I8 i1, I8 i2, M8 active,
+                         const SetupDraw& draw, uint32_t first_slot, RasterTriangle* raster,
+                         float* planes);
 
 }  // namespace specula::raster
