@@ -1,6 +1,7 @@
 // Coverage of the fast rasterizer equals the scalar half-space oracle, sample for sample.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -278,6 +279,82 @@ TEST(RasterCoverage, TileCornerTrianglesMatchOracle) {
   for (std::size_t k = 0; k < fast.size(); ++k)
     ASSERT_EQ(fast[k], oracle[k]) << "hit " << k << ": triangle " << fast[k].first << " sample "
                                   << fast[k].second % kW << "," << fast[k].second / kW;
+}
+
+// Records (triangle, sample) through discard() like CoverageRecorder, the triangle read from
+// varying 0 (every vertex of triangle t carries t, so it interpolates to t up to rounding).
+struct TriangleRecorder {
+  mutable std::vector<std::pair<uint32_t, uint32_t>>* hits = nullptr;
+  void shade(const raster::PixelBatch&, F8 rgb[3]) const { rgb[0] = rgb[1] = rgb[2] = F8(0.0f); }
+  M8 discard(const raster::PixelBatch& b) const {
+    for (int i = 0; i < 8; ++i)
+      if (b.mask[i])
+        hits->push_back({static_cast<uint32_t>(std::lround(b.varying[0][i])),
+                         static_cast<uint32_t>(b.y[i] * kW + b.x[i])});
+    return M8(true);
+  }
+};
+
+// Setup takes a draw's triangles eight at a time, and a group mixes triangles set up as they are,
+// clipped ones (their pieces take their place), ones culled by outcode or facing and invalid ones
+// (kept triangles are written without gaps): every triangle covers the oracle's samples, and per
+// sample the triangles come in submission order.
+TEST(RasterCoverage, MixedTrianglesOfOneDrawMatchOracleInSubmissionOrder) {
+  std::mt19937 rng(8080);
+  constexpr int kTriangles = 1600;
+  const Batch b = make_batch(rng, 0, kTriangles);
+  std::vector<uint32_t> indices = b.indices;
+  for (int t = 5; t < kTriangles; t += 37) indices[3 * t + 1] = 0xffffffffu;  // invalid
+  std::vector<float> ids(b.positions.size());
+  for (std::size_t v = 0; v < ids.size(); ++v) ids[v] = static_cast<float>(v / 3);
+  // Draws of 1 to 40 triangles, each with its own cull mode and winding.
+  std::vector<DrawInput> draws;
+  std::vector<int> first_triangle;
+  std::uniform_int_distribution<int> length(1, 40), mode(0, 2), bit(0, 1);
+  for (int t = 0; t < kTriangles;) {
+    const int n = std::min(length(rng), kTriangles - t);
+    DrawInput d;
+    d.positions = b.positions, d.varyings = ids;
+    d.indices = std::span<const uint32_t>(indices).subspan(3 * static_cast<std::size_t>(t), 3 * n);
+    d.cull = static_cast<CullMode>(mode(rng)), d.front_ccw = bit(rng) != 0;
+    d.needs_discard = true;
+    draws.push_back(d), first_triangle.push_back(t);
+    t += n;
+  }
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH, desc.num_varyings = 1;
+  raster::Frame frame(desc);
+  for (const DrawInput& d : draws) frame.add_draw(d);
+  frame.prepare();
+  std::vector<std::pair<uint32_t, uint32_t>> hits;
+  std::vector<uint8_t> image(kW * kH * 4);
+  raster::TileWorker worker;
+  frame.render_tiles(TriangleRecorder{&hits}, {raster::Target::Format::rgba8_srgb, image.data(), kW * 4},
+                     0, frame.num_tiles(), worker);
+  const PerSample fast = per_sample(hits);
+  std::vector<std::pair<uint32_t, uint32_t>> oracle_hits;
+  std::vector<OracleSample> samples;
+  for (std::size_t i = 0; i < draws.size(); ++i)
+    for (uint32_t t = 0; t < draws[i].indices.size() / 3; ++t) {
+      samples.clear();
+      oracle_rasterize_triangle(draws[i], t, {kW, kH, true}, samples);
+      for (const OracleSample& s : samples)
+        oracle_hits.push_back({static_cast<uint32_t>(first_triangle[i]) + t, static_cast<uint32_t>(s.y * kW + s.x)});
+    }
+  const PerSample oracle = per_sample(oracle_hits);
+  EXPECT_GT(oracle.draws.size(), 100000u);
+  ASSERT_EQ(fast.draws.size(), oracle.draws.size());
+  EXPECT_GT(frame.stats().triangles_clipped, 50u);
+  EXPECT_GT(frame.stats().triangles_culled, 300u);
+  EXPECT_EQ(frame.stats().triangles_invalid, static_cast<uint64_t>((kTriangles - 5 + 36) / 37));
+  for (int i = 0; i < kW * kH; ++i) {
+    const auto f0 = fast.draws.begin() + fast.start[i], f1 = fast.draws.begin() + fast.start[i + 1];
+    const auto o0 = oracle.draws.begin() + oracle.start[i], o1 = oracle.draws.begin() + oracle.start[i + 1];
+    ASSERT_TRUE(std::equal(f0, f1, o0, o1))
+        << "sample " << i % kW << "," << i / kW << ": " << (f1 - f0) << " fast vs " << (o1 - o0)
+        << " oracle triangles, first " << (f1 > f0 ? static_cast<int>(*f0) : -1) << " / "
+        << (o1 > o0 ? static_cast<int>(*o0) : -1);
+  }
 }
 
 // The visibility-buffer path (no discard) covers the same samples as the oracle's union.
