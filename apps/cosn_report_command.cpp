@@ -31,6 +31,7 @@
 #include "apps/cosn_peers.h"
 #include "apps/progress_bar.h"
 #include "apps/python_script.h"
+#include "apps/interruption.h"
 #include "apps/staging_folder.h"
 
 namespace specula::cli {
@@ -150,6 +151,7 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
   drop_repeats(ns);
   const PythonScript plot = find_python_script("plot_cosn_report.py");  // fails before any work
   cosn_cli::require_writable_dir(a.out);
+  const InterruptionScope interruption;  // Ctrl-C: stop between steps, write nothing
   StagingFolder staging{fs::path(a.out)};
   const fs::path dir = staging.path();
   const fs::path log = dir / "measurements.txt";
@@ -164,6 +166,7 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
     }
     append_csv(accuracy, piece);
     progress.step();
+    InterruptionScope::check();
   }
   const std::string peers = pow_peers_accuracy(ns);
   for (double n : ns) {
@@ -173,6 +176,7 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
     }
     append_csv(bench, piece);
     progress.step();
+    InterruptionScope::check();
   }
   for (const cosn::Method* m : methods) {
     {
@@ -181,6 +185,7 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
     }
     append_csv(stability, piece);
     progress.step();
+    InterruptionScope::check();
   }
   cosn_cli::write_file_atomically(dir / "accuracy.csv", accuracy);
   cosn_cli::write_file_atomically(dir / "bench.csv", bench);
@@ -193,6 +198,7 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
   plot.run({dir.string(), grid.string(), kLaneIsa, cosn_cli::format("%g", a.min_time), command_line});
   fs::remove(grid);
   progress.step();
+  InterruptionScope::check();
   progress.finish();
   staging.commit();
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/interruption.h"
 #include "shading/cpu_support.h"
 
 namespace specula::cli {
@@ -45,6 +46,11 @@ int main(int argc, char** argv) {
     app.exit(e);  // prints the message and a pointer to --help
     return kExitUsage;
   } catch (const Failure& e) {
+    // A plot script killed by the same Ctrl-C fails with its own message: the cause is the signal.
+    if (InterruptionScope::interrupted()) {
+      std::fprintf(stderr, "specula: %s\n", Interrupted().what());
+      return kExitInterrupted;
+    }
     std::fprintf(stderr, "specula: %s\n", e.what());
     return kExitUsage;
   } catch (const std::exception& e) {

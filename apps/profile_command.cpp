@@ -28,6 +28,7 @@
 #include "apps/progress_bar.h"
 #include "apps/python_script.h"
 #include "apps/scene_argument.h"
+#include "apps/interruption.h"
 #include "apps/staging_folder.h"
 #include "raster/pipeline.h"
 
@@ -163,6 +164,7 @@ void run_profile(const ProfileArgs& a) {
   const PythonScript plot = find_python_script("plot_profile.py");  // fails before any work
   cosn_cli::require_writable_dir(a.out);
   const std::filesystem::path out(a.out);
+  const InterruptionScope interruption;  // Ctrl-C: stop between steps, write nothing
   StagingFolder staging(out);
 
   std::vector<Row> rows;
@@ -176,6 +178,7 @@ void run_profile(const ProfileArgs& a) {
     options.cosn = "exact";
     const Timed exact = render_timed(scene, options, a.repeat);
     progress.step();
+    InterruptionScope::check();
     auto row_of = [&](const std::string& method, const Timed& t) {
       Row r;
       r.method = method;
@@ -208,6 +211,7 @@ void run_profile(const ProfileArgs& a) {
         worst_b = exact.image.pixels;
       }
       progress.step();
+      InterruptionScope::check();
     }
   }
   progress.finish();

@@ -1,10 +1,14 @@
 #include "apps/python_script.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cstdlib>
 
 #include "apps/command.h"
+#include "apps/interruption.h"
 
 namespace specula::cli {
 namespace {
@@ -28,8 +32,13 @@ PythonScript find_python_script(const std::string& name) {
   const std::filesystem::path script = exe.parent_path().parent_path() / "share" / "specula" / name;
   if (ec || !std::filesystem::is_regular_file(script))
     throw Failure("chart script '" + script.string() + "' not found (it is installed beside the program)");
+  // An interpreter the user names is the only one tried: falling back would hide the mistake.
+  if (const char* env = std::getenv("SPECULA_PYTHON")) {
+    if (has_matplotlib(env)) return PythonScript{env, script};
+    throw Failure(std::string("SPECULA_PYTHON='") + env +
+                  "' is not a Python 3 that can import matplotlib (the charts need it)");
+  }
   std::vector<std::string> candidates;
-  if (const char* env = std::getenv("SPECULA_PYTHON")) candidates.emplace_back(env);
   if (::access("/usr/bin/python3", X_OK) == 0) candidates.emplace_back("/usr/bin/python3");
   candidates.emplace_back("python3");
   for (const std::string& python : candidates)
@@ -41,7 +50,12 @@ PythonScript find_python_script(const std::string& name) {
 void PythonScript::run(const std::vector<std::string>& args) const {
   std::string command = quoted(interpreter.string()) + " " + quoted(script.string());
   for (const std::string& a : args) command += " " + quoted(a);
-  if (std::system(command.c_str()) != 0)
+  const int status = std::system(command.c_str());
+  // system() ignores SIGINT in this process while the script runs: a Ctrl-C shows only as the
+  // script's death by that signal.
+  if (status != -1 && WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))
+    throw Interrupted();
+  if (status != 0)
     throw Failure("chart script '" + script.filename().string() + "' failed");
 }
 

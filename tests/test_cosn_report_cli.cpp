@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/support/cli_fixture.h"
+#include "tests/support/paths.h"
 
 namespace specula::test {
 namespace {
@@ -55,6 +56,39 @@ TEST_F(CosnReportCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
   const CommandResult unwritable = report("--methods schlick --n 8 --min-time 0.001 --out /proc/specula-nope");
   EXPECT_EQ(unwritable.exit_code, 2) << unwritable.output;
   EXPECT_NE(unwritable.output.find("/proc/specula-nope"), std::string::npos) << unwritable.output;
+}
+
+// Ctrl-C in the middle of the measurements: the run stops at the end of its current step with
+// exit 130, and the folder is as it was (no staging folder, no half a report). timeout sends
+// the SIGINT 2 s in, while the 30 exponents at 0.5 s per benchmark entry are still measured.
+TEST_F(CosnReportCli, InterruptedRunExits130AndLeavesTheFolderAsItWas) {
+  const fs::path out = dir / "report";
+  fs::create_directories(out);
+  std::ofstream(out / "report.html") << "old report";
+  std::string ns = "1";
+  for (int n = 2; n <= 30; ++n) ns += ',' + std::to_string(n);
+  const CommandResult r = specula_interrupted_after(
+      2, "cosn report --methods schlick --min-time 0.5 --n " + ns + " --out " + q(out));
+  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted; nothing was written"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(out / "report.html"), "old report");
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+}
+
+// SPECULA_PYTHON names the interpreter: one without matplotlib is an error before any work,
+// not a silent fall-back to another Python.
+TEST_F(CosnReportCli, PythonWithoutMatplotlibIsAClearErrorBeforeAnyWork) {
+  const fs::path out = dir / "report";
+  std::string command = "SPECULA_PYTHON=/bin/false ";
+  command += shell_quote(cli_path());
+  command += " cosn report --methods schlick --n 8 --out " + q(out);
+  const CommandResult r = run_command(command);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("SPECULA_PYTHON='/bin/false'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("matplotlib"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {

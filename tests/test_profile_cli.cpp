@@ -45,6 +45,20 @@ TEST_F(ProfileCli, WritesOneRowPerMethodAndExponentWithRealErrors) {
     EXPECT_EQ(e.path().filename().string().rfind(".specula-staging", 0), std::string::npos);
 }
 
+// Ctrl-C (here SIGINT from timeout, 2 s in, with 40 exponents still to render): exit 130 at the
+// end of the current step, and the folder is left as it was.
+TEST_F(ProfileCli, InterruptedRunExits130AndWritesNothing) {
+  std::string ns = "1";
+  for (int n = 2; n <= 40; ++n) ns += ',' + std::to_string(n);
+  const CommandResult r = specula_interrupted_after(
+      2, "profile sphere:1000 --width 320 --height 180 --repeat 20 --n " + ns + " --out " + q(dir.path));
+  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted; nothing was written"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir.path));
+}
+
 TEST_F(ProfileCli, BadInputExitsTwoAndWritesNothing) {
   const std::string to_dir = " --width 32 --height 18 --out " + q(dir.path);
   for (const std::string& args : {std::string("sphere:100 --repeat 1 --n ''") + to_dir,

@@ -15,6 +15,16 @@ CommandResult CliTest::specula(const std::string& args) const {
   return run_command(shell_quote(cli_path()) + " " + args);
 }
 
+CommandResult CliTest::specula_interrupted_after(int seconds, const std::string& args) const {
+  std::string command = "timeout --preserve-status -s INT ";
+  command += std::to_string(seconds);
+  command += ' ';
+  command += shell_quote(cli_path());
+  command += ' ';
+  command += args;
+  return run_command(command);
+}
+
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream f(path, std::ios::binary);
   std::stringstream s;
