@@ -47,8 +47,9 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
     const int count = std::min(8, n - first);
     // Lanes past the end repeat the last vertex; only `count` lanes are stored.
     const I8 vertex = min(I8(first) + I8::step(), I8(n - 1)) * I8(4);
-    const D8 vx(gather(p, vertex)), vy(gather(p, vertex + I8(1)));
-    const D8 vz(gather(p, vertex + I8(2))), vw(gather(p, vertex + I8(3)));
+    const F8 fx = gather(p, vertex), fy = gather(p, vertex + I8(1));
+    const F8 fz = gather(p, vertex + I8(2)), fw = gather(p, vertex + I8(3));
+    const D8 vx(fx), vy(fy), vz(fz), vw(fw);
     // ClipVolume::outcode, plane by plane.
     I8 code = bit(vz + vw >= zero, kClipNear) | bit(vw - D8(kMinClipW) >= zero, kClipW) |
               bit(vx + D8(volume.kx_lo) * vw >= zero, kClipLeft) |
@@ -56,8 +57,8 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
               bit(D8(volume.ky_lo) * vw - vy >= zero, kClipTop) |
               bit(vy + D8(volume.ky_hi) * vw >= zero, kClipBottom);
     if (volume.far_plane) code = code | bit(vw - vz >= zero, kClipFar);
-    // Finite: v * 0 == 0 (NaN for NaN and inf).
-    const M8 finite = (vx * zero == zero) & (vy * zero == zero) & (vz * zero == zero) & (vw * zero == zero);
+    // Finite (is_finite() in double; a float is finite exactly when its double is).
+    const M8 finite = is_finite(fx) & is_finite(fy) & is_finite(fz) & is_finite(fw);
     code = select(finite, code, I8(static_cast<int32_t>(kClipInvalid)));
     // snap_vertex.
     const D8 iw = D8(1.0) / vw;

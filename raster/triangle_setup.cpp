@@ -8,7 +8,7 @@ namespace specula::raster {
 namespace {
 
 // Plane gradient of a value with vertex values f0, f1, f2: (d/dx, d/dy) per sample, from the
-// vertex offsets dx1, dy1, dx2, dy2 (samples) and 1/det.
+// vertex offsets dx1, dy1, dx2, dy2 and 1/det (any common scale: setup passes 24.8 offsets).
 inline void plane(D8 f0, D8 f1, D8 f2, D8 dx1, D8 dy1, D8 dx2, D8 dy2, D8 inv_det, F8& fx, F8& fy) {
   const D8 d1 = f1 - f0, d2 = f2 - f0;
   fx = to_float((d1 * dy2 - d2 * dy1) * inv_det);
@@ -86,12 +86,13 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
   horizontal_edge_rows(Y2, Y0, X0 - X2, y_begin, y_end);
   horizontal_edge_rows(Y0, Y1, X1 - X0, y_begin, y_end);
 
-  // Planes relative to vertex 0, in samples: det = dx1 dy2 - dx2 dy1 = area / 65536 (> 0).
+  // Planes relative to vertex 0, per sample: with vertex offsets in samples (dx = DX / 256) the
+  // gradient is (df1 dy2 - df2 dy1) / det, det = area / 65536 (> 0). Here the 24.8 offsets DX, DY
+  // are used and 1/det is 256 / area: the same doubles bit for bit (scaling by 2^-8 is exact and
+  // commutes with rounding), with four products fewer.
   const float kInvOne = 1.0f / kSubpixelOne;
-  const D8 inv_one(static_cast<double>(kInvOne));
-  const D8 dx1 = D8(X1 - X0) * inv_one, dy1 = D8(Y1 - Y0) * inv_one;
-  const D8 dx2 = D8(X2 - X0) * inv_one, dy2 = D8(Y2 - Y0) * inv_one;
-  const D8 inv_det = D8(65536.0) / select(negative, -area, area);
+  const D8 dx1(X1 - X0), dy1(Y1 - Y0), dx2(X2 - X0), dy2(Y2 - Y0);
+  const D8 inv_det = D8(256.0) / select(negative, -area, area);
   const F8 d0 = gather(v.depth, i0), d1 = gather(v.depth, i1), d2 = gather(v.depth, i2);
   const F8 q0 = gather(v.inv_w, i0), q1 = gather(v.inv_w, i1), q2 = gather(v.inv_w, i2);
   F8 zx, zy, qx, qy;
@@ -138,8 +139,8 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
     f[0] = to_float(f0);
     plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, f[1], f[2]);
   }
+  for (int k = 0; k < 7; ++k) field[stride + k] = F8::zero();  // the last chunk's tail
   const int chunks = (stride + 7) / 8;
-  for (int i = stride; i < 8 * chunks; ++i) field[i] = F8(0.0f);
   for (int c = chunks - 1; c >= 0; --c)
     store_rows(&field[8 * c], keep_bits, planes + 8 * c, static_cast<std::size_t>(stride));
   return keep_bits;
