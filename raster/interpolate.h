@@ -11,43 +11,51 @@
 
 namespace specula::raster {
 
-// Plane floats of eight lanes' triangles, one F8 per float of a plane record (stride floats):
-// broadcast when every lane has the same triangle (big triangles), else each lane's record read
-// with plain loads and transposed eight floats at a time — a gather per float costs about four
-// times as much. Same values either way, so the results are identical.
-inline void fetch_planes(const float* planes, int stride, I8 slot, F8* out /* round_up(stride, 8) */) {
+// Plane floats [0, count) of eight lanes' triangles, one F8 per float of a plane record (stride
+// floats): broadcast when every lane has the same triangle (big triangles), else each lane's record
+// read with plain loads and transposed eight floats at a time — a gather per float costs about
+// four times as much. Same values either way, so the results are identical. kCount >= 0 fixes
+// count at compile time (the loops unroll).
+template <int kCount = -1>
+inline void fetch_planes(const float* planes, int stride, int count, I8 slot,
+                         F8* out /* round_up(count, 8) */) {
+  if constexpr (kCount >= 0) count = kCount;
   alignas(32) int32_t slots[8];
   slot.store(slots);
   if (all(slot == I8(slots[0]))) {
     const float* record = planes + static_cast<std::size_t>(slots[0]) * stride;
-    for (int i = 0; i < stride; ++i) out[i] = F8(record[i]);
+    for (int i = 0; i < count; ++i) out[i] = F8(record[i]);
     return;
   }
-  for (int first = 0; first < stride; first += 8) {
+  const float* record[8];
+  for (int k = 0; k < 8; ++k) record[k] = planes + static_cast<std::size_t>(slots[k]) * stride;
+  for (int first = 0; first < count; first += 8) {
     F8* block = out + first;
-    const int count = stride - first;
-    for (int k = 0; k < 8; ++k) {
-      const float* p = planes + static_cast<std::size_t>(slots[k]) * stride + first;
-      // The last block of a record is partial: masked, so the read stays inside the record.
-      block[k] = count >= 8 ? F8::loadu(p) : load_masked(p, M8::first(count));
+    // Eight floats from `first` when the record has them (floats past `count` are read and
+    // ignored), else a masked read that stays inside the record.
+    const int inside = stride - first;
+    if (inside >= 8) {
+      for (int k = 0; k < 8; ++k) block[k] = F8::loadu(record[k] + first);
+    } else {
+      const M8 m = M8::first(inside);
+      for (int k = 0; k < 8; ++k) block[k] = load_masked(record[k] + first, m);
     }
     transpose8(block);
   }
 }
 
-// planes: the frame's plane array; slot: triangle per lane (valid in every lane); x, y: samples.
-inline void interpolate(const float* planes, int num_varyings, bool derivatives, float ssaa,
-                        I8 slot, I8 x, I8 y, PixelBatch& batch) {
-  const int stride = plane_stride(num_varyings);
-  F8 plane[(plane_stride(kMaxVaryings) + 7) / 8 * 8];
-  fetch_planes(planes, stride, slot, plane);
-  const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
-  const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
+namespace detail {
+// Everything but depth (see interpolate() and interpolate_visible()); `plane` holds at least the
+// first plane_depth(num_varyings) floats of each lane's record. kVaryings >= 0 fixes
+// num_varyings at compile time.
+template <int kVaryings = -1>
+inline void interpolate_attributes(const F8* plane, int num_varyings, bool derivatives, float ssaa,
+                                   I8 x, I8 y, F8 dx, F8 dy, PixelBatch& batch) {
+  if constexpr (kVaryings >= 0) num_varyings = kVaryings;
   auto eval = [&](int at) { return fma(plane[at + 1], dx, fma(plane[at + 2], dy, plane[at])); };
   batch.x = x;
   batch.y = y;
   batch.front_facing = plane[kPlaneFront] > F8(0.5f);
-  batch.depth = eval(kPlaneDepth);
   batch.num_varyings = num_varyings;
   if (num_varyings == 0) return;
   const F8 inv_w = eval(kPlaneInvW);
@@ -63,6 +71,38 @@ inline void interpolate(const float* planes, int num_varyings, bool derivatives,
       batch.ddy[j] = fnma(a, qy, plane[at + 2]) * per_pixel;
     }
   }
+}
+}  // namespace detail
+
+// planes: the frame's plane array; slot: triangle per lane (valid in every lane); x, y: samples.
+// Depth from the triangles' depth planes.
+inline void interpolate(const float* planes, int num_varyings, bool derivatives, float ssaa,
+                        I8 slot, I8 x, I8 y, PixelBatch& batch) {
+  const int stride = plane_stride(num_varyings);
+  F8 plane[(plane_stride(kMaxVaryings) + 7) / 8 * 8];
+  fetch_planes(planes, stride, stride, slot, plane);
+  const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
+  const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
+  const int at = plane_depth(num_varyings);
+  batch.depth = fma(plane[at + 1], dx, fma(plane[at + 2], dy, plane[at]));
+  detail::interpolate_attributes(plane, num_varyings, derivatives, ssaa, x, y, dx, dy, batch);
+}
+
+// The same for samples whose depth is known (the visibility buffer's: the depth the raster pass
+// evaluated from the same plane and wrote): the depth plane is not fetched. kVaryings >= 0 fixes
+// num_varyings at compile time (for the common counts: the loops unroll).
+template <int kVaryings = -1>
+inline void interpolate_visible(const float* planes, int num_varyings, bool derivatives, float ssaa,
+                                I8 slot, I8 x, I8 y, F8 depth, PixelBatch& batch) {
+  if constexpr (kVaryings >= 0) num_varyings = kVaryings;
+  constexpr int kCount = kVaryings >= 0 ? plane_depth(kVaryings) : -1;
+  F8 plane[(plane_stride(kVaryings >= 0 ? kVaryings : kMaxVaryings) + 7) / 8 * 8];
+  fetch_planes<kCount>(planes, plane_stride(num_varyings), plane_depth(num_varyings), slot, plane);
+  const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
+  const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
+  batch.depth = depth;
+  detail::interpolate_attributes<kVaryings>(plane, num_varyings, derivatives, ssaa, x, y, dx, dy,
+                                            batch);
 }
 
 }  // namespace specula::raster

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "raster/frame_state.h"
+#include "raster/lane_pack.h"
 #include "raster/srgb.h"
 #include "shading/lanes.h"
 
@@ -30,6 +31,11 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
         .store(background8);
   }
 
+  // At ssaa 1 the colour buffer holds the covered samples packed in row-major order
+  // (tile_shade.cpp): `packed` counts the covered samples before the current eight. Samples
+  // outside the image are never covered (setup clamps triangles to the sample grid), so skipping
+  // them keeps the count.
+  int packed = 0;
   for (int py = py0; py < py1; ++py) {
     unsigned char* row = base + static_cast<std::size_t>(py - target.first_row) * target.row_stride_bytes;
     for (int px = px0; px < px1; px += 8) {
@@ -42,7 +48,10 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
           std::memcpy(row + 4 * static_cast<std::size_t>(px), background8, 4 * static_cast<std::size_t>(n));
           continue;
         }
-        for (int c = 0; c < 3; ++c) rgba[c] = select(covered, F8::loadu(&w.color[c][i]), F8(bg[c]));
+        const I8 unpack = unpack_index(covered.bits());
+        for (int c = 0; c < 3; ++c)
+          rgba[c] = select(covered, permute(F8::loadu(&w.color[c][packed]), unpack), F8(bg[c]));
+        packed += count(covered);
         rgba[3] = select(covered, F8(1.0f), F8(bg.a));
       } else {
         // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k.

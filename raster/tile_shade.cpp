@@ -8,9 +8,69 @@
 
 #include "raster/frame_state.h"
 #include "raster/interpolate.h"
+#include "raster/lane_pack.h"
 #include "shading/lanes.h"
 
 namespace specula::raster {
+
+namespace {
+
+// The samples to shade, grouped by draw: group g (draw draw_first + g) is list entries
+// [group_start[g], group_start[g + 1]).
+struct ShadeLists {
+  const int32_t* sample;  // index in the tile
+  const int32_t* slot;    // triangle
+  const int32_t* dest;    // colour buffer entry; null: entry i for list entry i
+  const std::vector<uint32_t>& group_start;
+  uint32_t draw_first;
+  int tx0, ty0;  // the tile's first sample
+};
+
+// Batches of eight samples of one draw: interpolate, shade, store the colour. kVaryings >= 0:
+// FrameDesc::num_varyings at compile time.
+template <int kVaryings>
+void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderCalls& shader,
+                  TileWorker::State& w) {
+  const int nv = frame.desc.num_varyings;
+  const float ssaa = static_cast<float>(frame.desc.ssaa);
+  const bool derivatives = frame.desc.needs_derivatives;
+  const float* planes = frame.planes.data();
+  PixelBatch& batch = w.batch;
+  alignas(32) float rgb_lanes[3][8];
+  for (uint32_t g = 0; g + 1 < in.group_start.size(); ++g) {
+    const int begin = static_cast<int>(in.group_start[g]), end = static_cast<int>(in.group_start[g + 1]);
+    if (begin == end) continue;
+    batch.draw = frame.draws[in.draw_first + g].draw_id;
+    for (int i = begin; i < end; i += 8) {
+      const int n = std::min(8, end - i);
+      // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
+      const M8 lanes = M8::first(n);
+      const I8 at = select(lanes, I8::loadu(in.sample + i), I8(in.sample[i]));
+      const I8 triangle = select(lanes, I8::loadu(in.slot + i), I8(in.slot[i]));
+      const I8 x = (at & I8(kTileSize - 1)) + I8(in.tx0);
+      static_assert(kTileSize == 64, "sample index = 64 * row + column");
+      const I8 y = srl(at, 6) + I8(in.ty0);
+      interpolate_visible<kVaryings>(planes, nv, derivatives, ssaa, triangle, x, y,
+                                     gather(w.depth, at), batch);
+      batch.mask = lanes;
+      F8 rgb[3];
+      shader.shade(shader.shader, batch, rgb);
+      // Entries i.. (the unsorted list: lanes past n land in the list's padding or are overwritten
+      // by the next batch), or eight neighbours: one store per channel.
+      const int32_t* d = in.dest ? in.dest + i : nullptr;
+      if (!d || (n == 8 && d[7] - d[0] == 7)) {
+        const int first = d ? d[0] : i;
+        for (int c = 0; c < 3; ++c) rgb[c].storeu(&w.color[c][first]);
+      } else {
+        for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
+        for (int k = 0; k < n; ++k)
+          for (int c = 0; c < 3; ++c) w.color[c][d[k]] = rgb_lanes[c][k];
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& w) {
@@ -21,98 +81,74 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
 
   const int nv = frame.desc.num_varyings;
   const int stride = plane_stride(nv);
-  const int record_bytes = stride * static_cast<int>(sizeof(float));
-  // Plane record addresses as integers: a prefetch may be aimed at a record that does not exist
-  // (slot kNoTriangle), which is harmless for a prefetch but not a valid pointer.
-  const uintptr_t planes_at = reinterpret_cast<uintptr_t>(frame.planes.data());
-  const uintptr_t record_last = static_cast<uintptr_t>(record_bytes - 1);
+  // The plane records this pass reads (the first plane_depth(nv) floats of each binned triangle's),
+  // prefetched up front so that their fetches overlap instead of each batch waiting for its own
+  // (the records are scattered over the frame). Triangles with no visible sample are prefetched
+  // too; a bin entry is much cheaper to walk than the samples.
+  {
+    const float* planes = frame.planes.data();
+    const std::size_t last_byte = static_cast<std::size_t>(plane_depth(nv)) * sizeof(float) - 1;
+    for (const uint32_t s : frame.bins[tile]) {
+      const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
+      __builtin_prefetch(record);
+      __builtin_prefetch(record + last_byte);
+    }
+  }
 
-  // Visible samples, row-major, and their slots: `sample` and `slot` (+ sorted copies of both
-  // when the tile has several draws), branch-free (a bit loop mispredicts once per 8 samples).
-  // The plane record of every sample (once for eight samples of one triangle) is prefetched
-  // here, so that the record fetches of the whole tile overlap instead of each batch waiting for
-  // its own (the records are scattered over the frame; most of these prefetches hit lines already
-  // asked for and cost a load slot).
+  // Visible samples, row-major: `sample` (index in the tile) and `slot`, eight samples at a time
+  // left-packed by the covered mask (branch-free: a bit loop mispredicts once per 8 samples).
   std::vector<int32_t>& visible = w.visible;
-  constexpr int kListSize = kTileSamples + 8;
-  visible.resize(4 * kListSize);
+  constexpr int kListSize = kTileSamples + 8;  // +8: a full-width store at the list's end
+  visible.resize(5 * kListSize);
   int32_t* sample = visible.data();
   int32_t* slot = sample + kListSize;
   int num_visible = 0;
-  auto prefetch_record = [&](int32_t t) {
-    const uintptr_t record = planes_at + static_cast<uintptr_t>(static_cast<intptr_t>(t) * record_bytes);
-    __builtin_prefetch(reinterpret_cast<const void*>(record));
-    __builtin_prefetch(reinterpret_cast<const void*>(record + record_last));
-  };
   for (int i = 0; i < kTileSamples; i += 8) {
     const I8 slots = I8::load(&w.slot[i]);
-    const int32_t first = w.slot[i];
-    if (all(slots == I8(first)) && first != kNoTriangle) {  // eight samples of one triangle
-      (I8::step() + I8(i)).storeu(&sample[num_visible]);
-      slots.storeu(&slot[num_visible]);
-      prefetch_record(first);
-      num_visible += 8;
-      continue;
-    }
-    for (int k = i; k < i + 8; ++k) {
-      const int32_t t = w.slot[k];
-      sample[num_visible] = k;
-      slot[num_visible] = t;
-      prefetch_record(t);
-      num_visible += t != kNoTriangle;
-    }
+    const M8 covered = slots != I8(kNoTriangle);
+    const I8 pack = pack_index(covered.bits());
+    permute(I8::step() + I8(i), pack).storeu(&sample[num_visible]);
+    permute(slots, pack).storeu(&slot[num_visible]);
+    num_visible += count(covered);
   }
   if (num_visible == 0) return;
+
+  // Where each visible sample's colour goes: at ssaa 1 the colour buffer holds the visible samples
+  // in row-major order (entry v is the v-th visible sample; resolve_tile unpacks them), at ssaa >
+  // 1 it is indexed by sample. `dest` lists the entries of the (sorted) samples; null: entry i.
+  const bool packed_colour = frame.desc.ssaa == 1;
+  const int32_t* dest = packed_colour ? nullptr : sample;
+
   std::vector<uint32_t>& group_start = w.group_count;
   const uint32_t num_groups = draw_last - draw_first + 1;
-  if (num_groups > 1) {  // group by draw: a counting sort into the upper half of `visible`
+  if (num_groups > 1) {  // group by draw: a counting sort into the upper part of `visible`
     group_start.assign(num_groups + 1, 0);
     for (int i = 0; i < num_visible; ++i) ++group_start[frame.slot_draw[slot[i]] - draw_first + 1];
     for (uint32_t g = 0; g < num_groups; ++g) group_start[g + 1] += group_start[g];
     int32_t* sorted_sample = slot + kListSize;
     int32_t* sorted_slot = sorted_sample + kListSize;
+    int32_t* sorted_dest = sorted_slot + kListSize;
     std::vector<uint32_t>& fill = w.group_fill;
     fill.assign(group_start.begin(), group_start.end() - 1);
     for (int i = 0; i < num_visible; ++i) {
       const uint32_t at = fill[frame.slot_draw[slot[i]] - draw_first]++;
       sorted_sample[at] = sample[i];
       sorted_slot[at] = slot[i];
+      sorted_dest[at] = packed_colour ? i : sample[i];
     }
     sample = sorted_sample;
     slot = sorted_slot;
+    dest = sorted_dest;
   } else {
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
 
-  const float ssaa = static_cast<float>(frame.desc.ssaa);
-  PixelBatch& batch = w.batch;
-  alignas(32) float rgb_lanes[3][8];
-  for (uint32_t g = 0; g + 1 < group_start.size(); ++g) {
-    const int begin = static_cast<int>(group_start[g]), end = static_cast<int>(group_start[g + 1]);
-    if (begin == end) continue;
-    batch.draw = frame.draws[draw_first + g].draw_id;
-    for (int i = begin; i < end; i += 8) {
-      const int n = std::min(8, end - i);
-      const int32_t* index_lanes = sample + i;
-      // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
-      const M8 lanes = M8::first(n);
-      const I8 at = select(lanes, I8::loadu(index_lanes), I8(index_lanes[0]));
-      const I8 triangle = select(lanes, I8::loadu(slot + i), I8(slot[i]));
-      const I8 x = (at & I8(kTileSize - 1)) + I8(tx0);
-      static_assert(kTileSize == 64, "sample index = 64 * row + column");
-      const I8 y = srl(at, 6) + I8(ty0);
-      interpolate(frame.planes.data(), nv, frame.desc.needs_derivatives, ssaa, triangle, x, y, batch);
-      batch.mask = lanes;
-      F8 rgb[3];
-      shader.shade(shader.shader, batch, rgb);
-      if (n == 8 && index_lanes[7] - index_lanes[0] == 7) {  // eight neighbours in a row
-        for (int c = 0; c < 3; ++c) rgb[c].storeu(&w.color[c][index_lanes[0]]);
-      } else {
-        for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
-        for (int k = 0; k < n; ++k)
-          for (int c = 0; c < 3; ++c) w.color[c][index_lanes[k]] = rgb_lanes[c][k];
-      }
-    }
+  const ShadeLists lists{sample, slot, dest, group_start, draw_first, tx0, ty0};
+  switch (nv) {  // the common varying counts with their loops unrolled
+    case 3: shade_groups<3>(frame, lists, shader, w); break;
+    case 6: shade_groups<6>(frame, lists, shader, w); break;
+    case 10: shade_groups<10>(frame, lists, shader, w); break;
+    default: shade_groups<-1>(frame, lists, shader, w); break;
   }
   w.stats.samples_shaded += static_cast<uint64_t>(num_visible);
 }

@@ -115,7 +115,8 @@ unsigned setup_triangles(const SetupVertices& v, const uint32_t* index, const ui
     t.discard = draw.discard ? 1u : 0u;
     float* p = planes + static_cast<std::size_t>(slot[i]) * stride;
     p[kPlaneX0] = x0s[i], p[kPlaneY0] = y0s[i], p[kPlaneFront] = fronts[i];
-    p[kPlaneDepth] = z0s[i], p[kPlaneDepth + 1] = zxs[i], p[kPlaneDepth + 2] = zys[i];
+    float* depth = p + plane_depth(nv);
+    depth[0] = z0s[i], depth[1] = zxs[i], depth[2] = zys[i];
     p[kPlaneInvW] = q0s[i], p[kPlaneInvW + 1] = qxs[i], p[kPlaneInvW + 2] = qys[i];
   }
 

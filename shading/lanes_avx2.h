@@ -175,6 +175,11 @@ inline F8 gather_masked(const float* base, I8 idx, M8 m, F8 otherwise) {
   return _mm256_mask_i32gather_ps(otherwise.v, base, idx.v, m.v, 4);
 }
 
+// Lane i of the result is lane idx[i] of a (idx in 0..7, as _mm256_permutevar8x32: bits above the
+// low three are ignored). With a table of indices it packs or unpacks the lanes of a mask.
+inline F8 permute(F8 a, I8 idx) { return _mm256_permutevar8x32_ps(a.v, idx.v); }
+inline I8 permute(I8 a, I8 idx) { return _mm256_permutevar8x32_epi32(a.v, idx.v); }
+
 // Transposes eight rows of eight lanes in place: afterwards m[i][j] is what m[j][i] was. Turns
 // eight per-lane records (one load each) into eight lanes per field, where gathers would
 // otherwise fetch one field at a time.

@@ -225,6 +225,20 @@ TEST(Lanes, GatherReadsIndexedElements) {
   EXPECT_EQ(gather_masked(itable.data(), wild, M8::first(4), I8(-5))[6], -5);
 }
 
+TEST(Lanes, PermuteTakesLaneIdxOfItsInput) {
+  const F8 f = F8::step() * F8(10.0f);
+  const I8 i = I8::step() * I8(3) + I8(1);
+  const int32_t order[8] = {7, 0, 0, 5, 2, 6, 1, 3};
+  // Bits above the low three are ignored (8 + 1 reads lane 1).
+  const I8 idx = select(M8::first(4), I8::loadu(order), I8::loadu(order) + I8(8));
+  const F8 pf = permute(f, idx);
+  const I8 pi = permute(i, idx);
+  for (int l = 0; l < 8; ++l) {
+    EXPECT_EQ(pf[l], 10.0f * order[l]) << "lane " << l;
+    EXPECT_EQ(pi[l], 3 * order[l] + 1) << "lane " << l;
+  }
+}
+
 TEST(Lanes, Transpose8SwapsRowsAndColumns) {
   F8 m[8];
   float rows[8][8];

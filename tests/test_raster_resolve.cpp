@@ -1,10 +1,12 @@
 // Resolve: the sRGB8 table is exact against the double-precision formula; ssaa averages the
-// samples of each pixel; RGBA8 alpha and background.
+// samples of each pixel; RGBA8 alpha and background; each pixel gets its own samples' colours.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "raster/frame.h"
@@ -159,6 +161,71 @@ TEST(RasterResolve, Rgba8WritesSrgbCodesAndCoverageAlphaWithinStride) {
       }
     }
     for (int b = kW * 4; b < kStride; ++b) ASSERT_EQ(image[y * kStride + b], 0xab) << "padding written";
+  }
+}
+
+// Writes the sample position and the depth it was shaded with: which sample a colour came from.
+struct PositionDepthShader {
+  void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
+    rgb[0] = to_float(b.x), rgb[1] = to_float(b.y), rgb[2] = b.depth;
+  }
+};
+
+// Many small triangles in several draws, overlapping at distinct constant depths, on an image of
+// partial tiles: every pixel gets exactly the colours of its own visible samples (the shading
+// pass lists, sorts by draw and batches samples of many triangles; at ssaa 1 the colours are
+// stored packed and unpacked by the resolve), and each sample is shaded with the depth of the
+// triangle the oracle says is nearest there.
+TEST(RasterResolve, EachPixelGetsTheColourOfItsOwnVisibleSamples) {
+  constexpr int kW = 150, kH = 97, kDraws = 10, kPerDraw = 8;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> pos(-1.1f, 1.1f), size(0.05f, 0.4f);
+  std::vector<int> depth_rank(kDraws * kPerDraw);
+  for (int i = 0; i < kDraws * kPerDraw; ++i) depth_rank[i] = i;
+  std::shuffle(depth_rank.begin(), depth_rank.end(), rng);
+  std::vector<std::vector<glm::vec4>> clip(kDraws);
+  std::vector<uint32_t> indices;
+  for (uint32_t k = 0; k < 3 * kPerDraw; ++k) indices.push_back(k);
+  std::vector<raster::DrawInput> draws(kDraws);
+  for (int d = 0; d < kDraws; ++d) {
+    for (int t = 0; t < kPerDraw; ++t) {
+      const float x = pos(rng), y = pos(rng), sx = size(rng), sy = size(rng);
+      const float z = -0.9f + 0.02f * static_cast<float>(depth_rank[d * kPerDraw + t]);
+      clip[d].insert(clip[d].end(), {{x, y, z, 1}, {x + sx, y + 0.3f * sy, z, 1}, {x + 0.2f * sx, y + sy, z, 1}});
+    }
+    draws[d].positions = clip[d], draws[d].indices = indices, draws[d].cull = raster::CullMode::none;
+    draws[d].draw_id = static_cast<uint32_t>(d);
+  }
+  for (const int s : {1, 2}) {
+    const int gw = kW * s, gh = kH * s;
+    // Per sample: the oracle's nearest depth (reversed-Z: greatest), -1 where nothing covers it.
+    std::vector<double> nearest(static_cast<std::size_t>(gw) * gh, -1.0);
+    for (const raster::DrawInput& d : draws)
+      for (const OracleSample& o : oracle_rasterize(d, {gw, gh, true}))
+        nearest[o.y * gw + o.x] = std::max(nearest[o.y * gw + o.x], o.depth);
+    raster::FrameDesc desc;
+    desc.width = kW, desc.height = kH, desc.ssaa = s;
+    raster::Frame frame(desc);
+    for (const raster::DrawInput& d : draws) frame.add_draw(d);
+    frame.prepare();
+    std::vector<float> image(kW * kH * 4);
+    frame.render(PositionDepthShader{}, {raster::Target::Format::rgba32f_linear, image.data(), kW * 16});
+    int covered_pixels = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        double want[4] = {0, 0, 0, 0};  // background 0: the covered samples' sum / s^2
+        for (int j = 0; j < s; ++j)
+          for (int i = 0; i < s; ++i) {
+            const double depth = nearest[(y * s + j) * gw + x * s + i];
+            if (depth < 0) continue;
+            want[0] += x * s + i, want[1] += y * s + j, want[2] += depth, want[3] += 1;
+          }
+        covered_pixels += want[3] > 0;
+        for (int ch = 0; ch < 4; ++ch)
+          ASSERT_NEAR(image[4 * (y * kW + x) + ch], want[ch] / (s * s), ch == 2 ? 1e-6 : 1e-4)
+              << "ssaa " << s << " pixel " << x << "," << y << " channel " << ch;
+      }
+    EXPECT_GT(covered_pixels, kW * kH / 4);
   }
 }
 
