@@ -31,6 +31,18 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
         .store(background8);
   }
 
+  // Pixels px .. px + n - 1 of a row (n <= 8): no store past the image's last pixel.
+  auto store_rgba8 = [](unsigned char* row, int px, int n, I8 pixels) {
+    unsigned char* out = row + 4 * static_cast<std::size_t>(px);
+    if (n == 8) {
+      pixels.storeu(reinterpret_cast<int32_t*>(out));
+    } else {
+      alignas(32) int32_t lanes[8];
+      pixels.store(lanes);
+      std::memcpy(out, lanes, 4 * static_cast<std::size_t>(n));
+    }
+  };
+
   // At ssaa 1 the colour buffer holds the covered samples packed in row-major order
   // (tile_shade.cpp): `packed` counts the covered samples before the current eight. Samples
   // outside the image are never covered (setup clamps triangles to the sample grid), so skipping
@@ -49,9 +61,15 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
           continue;
         }
         const I8 unpack = unpack_index(covered.bits());
-        for (int c = 0; c < 3; ++c)
-          rgba[c] = select(covered, permute(F8::loadu(&w.color[c][packed]), unpack), F8(bg[c]));
+        for (int c = 0; c < 3; ++c) rgba[c] = permute(F8::loadu(&w.color[c][packed]), unpack);
         packed += count(covered);
+        if (rgba8) {  // encode the colours, then take the background's code where uncovered
+          const I8 code = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) | (srgb8(rgba[2]) << 16) |
+                          I8(static_cast<int32_t>(0xff000000u));  // alpha 255: covered
+          store_rgba8(row, px, n, select(covered, code, I8::load(background8)));
+          continue;
+        }
+        for (int c = 0; c < 3; ++c) rgba[c] = select(covered, rgba[c], F8(bg[c]));
         rgba[3] = select(covered, F8(1.0f), F8(bg.a));
       } else {
         // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k.
@@ -71,16 +89,8 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       }
       if (rgba8) {
         const I8 alpha = to_int_nearest(min(max(rgba[3], F8(0.0f)), F8(1.0f)) * F8(255.0f));
-        const I8 packed = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) |
-                          (srgb8(rgba[2]) << 16) | (alpha << 24);
-        unsigned char* out = row + 4 * static_cast<std::size_t>(px);
-        if (n == 8) {
-          packed.storeu(reinterpret_cast<int32_t*>(out));
-        } else {  // the image's last pixels of the row: no store past them
-          alignas(32) int32_t lanes[8];
-          packed.store(lanes);
-          std::memcpy(out, lanes, 4 * static_cast<std::size_t>(n));
-        }
+        store_rgba8(row, px, n, srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) |
+                                    (srgb8(rgba[2]) << 16) | (alpha << 24));
       } else {
         alignas(32) float c[4][8];
         for (int k = 0; k < 4; ++k) rgba[k].store(c[k]);
