@@ -127,7 +127,8 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
   F8 field[plane_stride(kMaxVaryings) + 7];
   field[kPlaneX0] = to_float(X0) * F8(kInvOne), field[kPlaneY0] = to_float(Y0) * F8(kInvOne);
   field[kPlaneFront] = select(front, F8(1.0f), F8(0.0f));
-  field[kPlaneDepth] = d0, field[kPlaneDepth + 1] = zx, field[kPlaneDepth + 2] = zy;
+  F8* depth = &field[plane_depth(nv)];
+  depth[0] = d0, depth[1] = zx, depth[2] = zy;
   field[kPlaneInvW] = q0, field[kPlaneInvW + 1] = qx, field[kPlaneInvW + 2] = qy;
   // a/w planes, one varying at a time.
   for (int j = 0; j < nv; ++j) {
