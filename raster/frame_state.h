@@ -69,7 +69,9 @@ struct TileWorker::State {
   // Visibility buffer, row-major 64 x 64 samples, +8 so an 8-wide access at a row end stays inside.
   alignas(64) float depth[kTileSamples + 8];   // reversed-Z; -inf where nothing was drawn
   alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
-  alignas(64) float color[3][kTileSamples + 8];  // linear RGB of covered samples (shading pass)
+  // Linear RGB of the covered samples (shading pass): at ssaa 1 entry v is the v-th covered
+  // sample in row-major order, at ssaa > 1 entry i is sample i (tile_shade.cpp).
+  alignas(64) float color[3][kTileSamples + 8];
   std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
   std::vector<uint32_t> group_count;           // counting sort of samples by draw
   std::vector<uint32_t> group_fill;            // its write positions

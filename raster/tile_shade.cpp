@@ -2,6 +2,8 @@
 // visibility buffer's samples are grouped by draw (triangle slots are in submission order, so a
 // tile's draws form a contiguous range; a counting sort groups them); lanes of a batch may come
 // from different triangles of one draw, their varyings gathered from each triangle's planes.
+// Colours go to TileWorker::State::color: at ssaa 1 packed in the order of the visible samples
+// (row-major; resolve_tile unpacks them, so no scatter), at ssaa > 1 by sample index.
 // Source: C. Burns, W. Hunt, "The visibility buffer: a cache-friendly approach to deferred
 // shading", JCGT 2(2), 2013.
 #include <algorithm>
@@ -85,12 +87,14 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   // prefetched up front so that their fetches overlap instead of each batch waiting for its own
   // (the records are scattered over the frame). Triangles with no visible sample are prefetched
   // too; a bin entry is much cheaper to walk than the samples.
+  // Every cache line of those floats: one prefetch per 64 bytes from the start and one at the last
+  // byte (a 96-byte part, 6 varyings, spans three lines for half of the records).
   {
     const float* planes = frame.planes.data();
-    const std::size_t last_byte = static_cast<std::size_t>(plane_depth(nv)) * sizeof(float) - 1;
+    const int last_byte = plane_depth(nv) * static_cast<int>(sizeof(float)) - 1;
     for (const uint32_t s : frame.bins[tile]) {
       const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
-      __builtin_prefetch(record);
+      for (int at = 0; at < last_byte; at += 64) __builtin_prefetch(record + at);
       __builtin_prefetch(record + last_byte);
     }
   }
