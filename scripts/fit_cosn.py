@@ -23,10 +23,22 @@ tests/test_cosn_polynomials.cpp against the bounds the C++ code adds on top).
 Deterministic: same numpy, same output.
 """
 import argparse
+import os
 import pathlib
 import sys
+import warnings
 
-import numpy as np
+# numpy sends float64 exp2, log1p, expm1 and cos to Intel SVML on AVX-512 CPUs, whose last bits
+# differ from glibc's; the ill-conditioned degree-7 exp2 fit then rounds to other floats, and
+# the header would depend on the machine that ran the script. With AVX-512 dispatch off every
+# x86-64 machine takes the same paths (AVX2 and baseline give identical output, checked).
+# numpy warns where the machine has no AVX-512 to disable: that warning is expected.
+os.environ.setdefault("NPY_DISABLE_CPU_FEATURES",
+                      "AVX512F AVX512CD AVX512_KNL AVX512_KNM AVX512_SKX AVX512_CLX "
+                      "AVX512_CNL AVX512_ICL")
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", RuntimeWarning)
+    import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 HEADER = ROOT / "shading" / "cosn" / "cosn_coefficients.h"

@@ -35,8 +35,8 @@ inline constexpr float kExp2P5[] = {0x1.000002p+0f, 0x1.62e428p-1f, 0x1.ebf918p-
 inline constexpr double kExp2P5RelError = 1.547034e-07;
 inline constexpr float kExp2P6[] = {0x1p+0f, 0x1.62e43p-1f, 0x1.ebfbdap-3f, 0x1.c6aed4p-5f, 0x1.3b2dbcp-7f, 0x1.5f456ap-10f, 0x1.41d334p-13f};
 inline constexpr double kExp2P6RelError = 1.550748e-08;
-inline constexpr float kExp2P7[] = {0x1p+0f, 0x1.62e43p-1f, 0x1.ebfbep-3f, 0x1.c6b08ap-5f, 0x1.3b29dcp-7f, 0x1.5d8a7p-10f, 0x1.446a2p-13f, 0x1.fe1784p-17f};
-inline constexpr double kExp2P7RelError = 2.692552e-09;
+inline constexpr float kExp2P7[] = {0x1p+0f, 0x1.62e43p-1f, 0x1.ebfbep-3f, 0x1.c6b08cp-5f, 0x1.3b29ep-7f, 0x1.5d88f6p-10f, 0x1.44689ap-13f, 0x1.ffc94ap-17f};
+inline constexpr double kExp2P7RelError = 2.834710e-09;
 
 // 2^f = P(f) = 1 + f R(f), f in [-1/2, 1/2], P(0) = 1 exactly: weighted absolute error
 // max W(f) |P(f) - 2^f|, W = 1 for f <= 0 and 1/2 for f > 0.
