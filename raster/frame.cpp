@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "raster/clip.h"
 #include "raster/frame_state.h"
@@ -18,6 +23,26 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Asks Linux to back the 2 MiB-aligned part of a large array with transparent huge pages (where
+// the system allows it per region: THP "madvise"): a fresh frame of a 1M-triangle scene touches
+// tens of MiB of new pages, and one fault per 4 KiB page cost more than the set-up itself.
+// Resizes v to n elements, and advises when that moved it to new memory.
+template <class Vector>
+void resize_on_huge_pages(Vector& v, std::size_t n) {
+  const auto* before = v.data();
+  v.resize(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (v.data() == before) return;
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t end = begin + v.capacity() * sizeof(typename Vector::value_type);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+  if (first < last) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)before;
+#endif
 }
 
 }  // namespace
@@ -179,8 +204,8 @@ class DrawSetup {
   // Room for `need` slots (only clipping can need more than prepare() sized for).
   void grow(std::size_t need) {
     need = std::max(need, 2 * s_.triangles.size());
-    s_.triangles.resize(need);
-    s_.planes.resize(need * stride_ + kPlaneSlack);
+    resize_on_huge_pages(s_.triangles, need);
+    resize_on_huge_pages(s_.planes, need * stride_ + kPlaneSlack);
     s_.slot_draw.resize(need);
   }
 
@@ -274,8 +299,8 @@ void Frame::prepare() {
     std::size_t total = used;
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
     s.slot_draw.resize(total);
-    s.triangles.resize(total);
-    s.planes.resize(total * stride + kPlaneSlack);
+    resize_on_huge_pages(s.triangles, total);
+    resize_on_huge_pages(s.planes, total * stride + kPlaneSlack);
   }
   for (const DrawInput& draw : s.pending) {
     s.draws.push_back({draw.draw_id, draw.needs_discard});
