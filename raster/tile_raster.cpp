@@ -77,14 +77,14 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     const float dy = (static_cast<float>(y) + 0.5f) - y0;  // exact, as dx
     return fma(zy, F8(dy), z0);
   };
-  // Depth test and write of the samples `in` of the 8 at (x .. x+7, y), x a multiple of 8: an
-  // aligned full-width read-modify-write (lanes outside `in` keep their values; blocks never
-  // cross a 64-sample tile row).
-  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
-    const int i = (y - ty0) * kTileSize + (x - tx0);
-    const F8 z = fma(zx, dx, z_row);
+  // Depth test and write of the 8 samples at tile index i = (y - ty0) * kTileSize + (x - tx0),
+  // x a multiple of 8: an aligned full-width read-modify-write (blocks never cross a 64-sample tile
+  // row). z holds NaN in the lanes to leave alone: NaN >= old is false, so the one compare is the
+  // coverage and the depth test, and the compiler takes it as the blend mask as it is (an AND of
+  // two masks made it re-derive the mask from its sign bits, one more instruction per block).
+  auto write8_at = [&](int i, int x, int y, F8 z) {
     const F8 old = F8::load(&w.depth[i]);
-    M8 pass = in & (z >= old);
+    M8 pass = z >= old;
     // No early out unless a shader call can be saved: the pass mask is data dependent and a
     // branch on it mispredicts more than the stores below cost.
     if constexpr (kDiscard) {
@@ -100,8 +100,15 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     select(pass, z, old).store(&w.depth[i]);
     select(pass, slot8, I8::load(&w.slot[i])).store(&w.slot[i]);
   };
+  // z with NaN where `outside` has its sign bit set (all ones is a NaN).
+  auto nan_where_negative = [](F8 z, I8 outside) { return as_float(as_int(z) | (outside >> 31)); };
+  const F8 nan(std::numeric_limits<float>::quiet_NaN());
+  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
+    write8_at((y - ty0) * kTileSize + (x - tx0), x, y, select(in, fma(zx, dx, z_row), nan));
+  };
 
-  if (uses_block_path(t)) {
+  const int32_t extent = vertex_box_extent(t);
+  if (extent <= kBlockMaxExtent) {
     // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
     const int x_first = x_min & ~7;
     I8 e_row[3], e_step_x[3], e_step_y[3];
@@ -133,7 +140,8 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
           // Covered: every E >= 0 and left of the cut (sign bits clear).
           I8 outside = e0 | e1 | e2;
           if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
-          write8(x_first + 8 * b, y, dx, z_row, outside > I8(-1));
+          const int x = x_first + 8 * b;
+          write8_at((y - ty0) * kTileSize + (x - tx0), x, y, nan_where_negative(fma(zx, dx, z_row), outside));
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
           dx += F8(8.0f);
         }
@@ -152,6 +160,78 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
       by_count(std::true_type{});
     else
       by_count(std::false_type{});
+    return passed;
+  }
+
+  if (extent <= kBlock8x8MaxExtent) {
+    // Medium triangle: 8x8 blocks aligned to 8 samples over the tile's part of the box, int32 edge
+    // functions (block_raster.h). Lane c of the classification holds block column
+    // min(c, num_cols - 1) of the current block row, at its corner of least and of greatest E.
+    const int bx0 = x_min & ~7, by0 = y_first & ~7;
+    const int num_cols = (x_max - bx0 + 7) / 8;  // 1..8: a tile is 8 blocks wide
+    const unsigned cols = (1u << num_cols) - 1;
+    const I8 col = min(I8::step(), I8(num_cols - 1));
+    const int32_t X = 256 * bx0 + 128, Y = 256 * by0 + 128;  // 24.8 centre of sample (bx0, by0)
+    // E at (bx0, by), by the block row; its steps per block column and per sample row.
+    int32_t e_block[3], e_step_x[3], e_step_y[3];
+    I8 e_least[3], e_greatest[3], e_lane[3];
+    for (int k = 0; k < 3; ++k) {
+      const EdgeFromVertex edge = edge_from_vertex(t, k);
+      assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
+      e_block[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
+      e_step_x[k] = 8 * 256 * edge.a;
+      e_step_y[k] = 256 * edge.b;
+      // Offsets of the corners of least and greatest E from the block's first centre (7 samples).
+      const int32_t ax = 7 * 256 * edge.a, by = 7 * 256 * edge.b;
+      const I8 e_col = I8(e_block[k]) + col * I8(e_step_x[k]);
+      e_least[k] = e_col + I8(std::min(ax, 0) + std::min(by, 0));
+      e_greatest[k] = e_col + I8(std::max(ax, 0) + std::max(by, 0));
+      e_lane[k] = I8::step() * I8(256 * edge.a);
+    }
+    // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
+    // the grid) cuts it: they get E = -2^30 on edge 0, which stays negative over 8 row steps
+    // (|256 b| <= 2^23) and does not overflow.
+    const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
+    for (int by = by0; by < y_last; by += 8) {
+      const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
+      const unsigned outside = ((e_greatest[0] | e_greatest[1] | e_greatest[2]) < I8(0)).bits();
+      const unsigned inside = ~((e_least[0] | e_least[1] | e_least[2]) < I8(0)).bits() & cols;
+      unsigned partial = cols & ~inside & ~outside;
+      // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
+      const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
+      for (unsigned full = inside; full != 0; full &= full - 1) {
+        const int c = __builtin_ctz(full), x = bx0 + 8 * c;
+        const F8 dx = dx_at(x);
+        F8 dy = dy_first;
+        int i = (r0 - ty0) * kTileSize + (x - tx0);
+        if (c == num_cols - 1) {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, select(last_in, fma(zx, dx, fma(zy, dy, z0)), nan));
+        } else {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, fma(zx, dx, fma(zy, dy, z0)));
+        }
+      }
+      for (; partial != 0; partial &= partial - 1) {
+        const int c = __builtin_ctz(partial), x = bx0 + 8 * c;
+        const F8 dx = dx_at(x);
+        I8 e[3];
+        for (int k = 0; k < 3; ++k)
+          e[k] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
+        if (c == num_cols - 1) e[0] = select(last_in, e[0], I8(-(1 << 30)));
+        F8 dy = dy_first;
+        int i = (r0 - ty0) * kTileSize + (x - tx0);
+        for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
+          write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), e[0] | e[1] | e[2]));
+          for (int k = 0; k < 3; ++k) e[k] += I8(e_step_y[k]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        e_block[k] += 8 * e_step_y[k];
+        e_least[k] += I8(8 * e_step_y[k]);
+        e_greatest[k] += I8(8 * e_step_y[k]);
+      }
+    }
     return passed;
   }
 
@@ -188,7 +268,7 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     F8 dx = dx_at(x);
     write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
     for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
-      write8(x, y, dx, z_row, M8(true));
+      write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
     if (x < x_right) write8(x, y, dx, z_row, M8::first(x_right - x));
   }
   return passed;

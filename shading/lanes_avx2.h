@@ -240,10 +240,10 @@ inline M8 operator<=(I8 a, I8 b) { return !(a > b); }
 inline I8 min(I8 a, I8 b) { return _mm256_min_epi32(a.v, b.v); }
 inline I8 max(I8 a, I8 b) { return _mm256_max_epi32(a.v, b.v); }
 inline I8 abs(I8 a) { return _mm256_abs_epi32(a.v); }
-inline I8 select(M8 m, I8 a, I8 b) {
-  return _mm256_castps_si256(
-      _mm256_blendv_ps(_mm256_castsi256_ps(b.v), _mm256_castsi256_ps(a.v), m.v));
-}
+// A byte blend (equal to a lane blend for whole-lane masks): GCC 12 folds two blendv_ps on one
+// compare mask, one of them on integer data, into a re-derivation of the mask from its sign bits
+// (vpxor + vpcmpgtd per use), which pblendvb avoids.
+inline I8 select(M8 m, I8 a, I8 b) { return _mm256_blendv_epi8(b.v, a.v, _mm256_castps_si256(m.v)); }
 inline I8 gather(const int32_t* base, I8 idx) {
   return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), idx.v, 4);
 }

@@ -188,20 +188,18 @@ std::vector<std::pair<uint32_t, uint32_t>> oracle_hits(const std::vector<DrawInp
   return hits;
 }
 
-// Small triangles take the int32 block test (raster/block_raster.h), larger ones the span walk;
-// both must match the oracle, in particular at the size limit (vertex boxes of exactly 64 samples
-// and 1/256 sample more), across tile borders, and at a right viewport edge that is not a
-// multiple of 8 samples (the block path's last block reaches past it).
-TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
-  std::mt19937 rng(2024);
+// Triangles with vertex boxes of `extents` samples (in x and y), near tile borders and the right
+// viewport edge, every fourth on half samples; both paths around `limit` (24.8) must match the
+// oracle, and at least `min_below` triangles must be at most `limit` but above `floor`.
+void expect_paths_around_limit_match_oracle(int32_t floor, int32_t limit, const double (&extents)[6],
+                                             int min_below, uint32_t seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  constexpr double kLimit = raster::kBlockMaxExtent / 256.0;           // 64 samples
-  const double extents[] = {kLimit, kLimit + 1.0 / 256, kLimit - 1.0 / 256, 10.0, 1.5, 40.0};
   for (const int width : {kW, 250}) {
     // The power-of-two width keeps positions exact (the extents really are on the limit); 250
     // puts the right edge of the last tile at a sample that is not a multiple of 8.
     std::vector<glm::vec4> positions;
-    int block = 0, span = 0, at_limit = 0;
+    int below = 0, above = 0, at_limit = 0;
     for (int i = 0; i < 600; ++i) {
       const double ex = extents[i % 6], ey = extents[(i / 6) % 6];
       // 24.8 positions; every fourth triangle on half samples (edges through sample centres).
@@ -221,16 +219,17 @@ TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
         min_y = std::min(min_y, v.y), max_y = std::max(max_y, v.y);
       }
       const int32_t extent = std::max(max_x - min_x, max_y - min_y);
-      (extent <= raster::kBlockMaxExtent ? block : span) += 1;
-      at_limit += extent == raster::kBlockMaxExtent;
+      below += extent > floor && extent <= limit;
+      above += extent > limit;
+      at_limit += extent == limit;
     }
     const std::vector<DrawInput> draws = draw_per_triangle(positions);
     FrameDesc desc;
     desc.width = width, desc.height = kH;
     const auto fast = record_coverage(desc, draws);
     const auto oracle = oracle_hits(draws, width);
-    EXPECT_GT(block, 300) << "width " << width;  // both paths really run
-    EXPECT_GT(span, 100) << "width " << width;
+    EXPECT_GT(below, min_below) << "width " << width;  // both paths really run
+    EXPECT_GT(above, 100) << "width " << width;
     if (width == kW) {
       EXPECT_GT(at_limit, 50);
     }
@@ -241,6 +240,26 @@ TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
                                     << fast[k].first << " sample " << fast[k].second % width << ","
                                     << fast[k].second / width;
   }
+}
+
+// Small triangles take the int32 block test (raster/block_raster.h), larger ones other paths;
+// both must match the oracle, in particular at the size limit (vertex boxes of exactly 64 samples
+// and 1/256 sample more), across tile borders, and at a right viewport edge that is not a
+// multiple of 8 samples (the block path's last block reaches past it).
+TEST(RasterCoverage, BlockPathMatchesOracleAtItsSizeLimitAndBorders) {
+  constexpr double kLimit = raster::kBlockMaxExtent / 256.0;  // 64 samples
+  const double extents[] = {kLimit, kLimit + 1.0 / 256, kLimit - 1.0 / 256, 10.0, 1.5, 40.0};
+  expect_paths_around_limit_match_oracle(0, raster::kBlockMaxExtent, extents, 300, 2024);
+}
+
+// Medium triangles (vertex boxes above 64 and up to 128 samples) take the 8x8 block
+// classification (block_raster.h), larger ones the span walk: blocks outside, inside and across
+// edges, cut by tile borders and by a viewport edge that is not a multiple of 8, at the size limit.
+TEST(RasterCoverage, Block8x8PathMatchesOracleAtItsSizeLimitAndBorders) {
+  constexpr double kLimit = raster::kBlock8x8MaxExtent / 256.0;  // 128 samples
+  constexpr double kSmall = raster::kBlockMaxExtent / 256.0;
+  const double extents[] = {kLimit, kLimit + 1.0 / 256, kLimit - 1.0 / 256, kSmall + 1.0 / 256, 100.0, 70.0};
+  expect_paths_around_limit_match_oracle(raster::kBlockMaxExtent, raster::kBlock8x8MaxExtent, extents, 250, 2025);
 }
 
 // Binning keeps a triangle only in the tiles where its exact edge functions admit a sample, and
