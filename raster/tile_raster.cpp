@@ -166,44 +166,69 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
   if (extent <= kBlock8x8MaxExtent) {
     // Medium triangle: 8x8 blocks aligned to 8 samples over the tile's part of the box, int32 edge
     // functions (block_raster.h). Lane c of the classification holds block column
-    // min(c, num_cols - 1) of the current block row, at its corner of least and of greatest E.
+    // min(c, num_cols - 1) of the current block row.
     const int bx0 = x_min & ~7, by0 = y_first & ~7;
     const int num_cols = (x_max - bx0 + 7) / 8;  // 1..8: a tile is 8 blocks wide
     const unsigned cols = (1u << num_cols) - 1;
     const I8 col = min(I8::step(), I8(num_cols - 1));
     const int32_t X = 256 * bx0 + 128, Y = 256 * by0 + 128;  // 24.8 centre of sample (bx0, by0)
-    // E at (bx0, by), by the block row; its steps per block column and per sample row.
-    int32_t e_block[3], e_step_x[3], e_step_y[3];
-    I8 e_least[3], e_greatest[3], e_lane[3];
+    // Per edge: E at (bx0, by) for the block row by; its steps per block column and per sample
+    // row; E at each column's first centre (lanes); the x offset (0 or 7 samples) of the column's
+    // corner of least E and of greatest E; E per lane of a row.
+    int32_t e_block[3], e_step_x[3], e_step_y[3], least_x[3], greatest_x[3];
+    I8 e_col[3], e_lane[3];
     for (int k = 0; k < 3; ++k) {
       const EdgeFromVertex edge = edge_from_vertex(t, k);
       assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
       e_block[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
       e_step_x[k] = 8 * 256 * edge.a;
       e_step_y[k] = 256 * edge.b;
-      // Offsets of the corners of least and greatest E from the block's first centre (7 samples).
-      const int32_t ax = 7 * 256 * edge.a, by = 7 * 256 * edge.b;
-      const I8 e_col = I8(e_block[k]) + col * I8(e_step_x[k]);
-      e_least[k] = e_col + I8(std::min(ax, 0) + std::min(by, 0));
-      e_greatest[k] = e_col + I8(std::max(ax, 0) + std::max(by, 0));
+      least_x[k] = std::min(7 * 256 * edge.a, 0);
+      greatest_x[k] = std::max(7 * 256 * edge.a, 0);
+      e_col[k] = I8(e_block[k]) + col * I8(e_step_x[k]);
       e_lane[k] = I8::step() * I8(256 * edge.a);
     }
     // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
-    // the grid) cuts it: they get E = -2^30 on edge 0, which stays negative over 8 row steps
+    // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
     // (|256 b| <= 2^23) and does not overflow.
     const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
+    // The rows of a block that crosses edges, with the n edges that cross it (the others hold at
+    // every sample of the block: not tested).
+    auto partial_rows = [&](auto num_edges, const I8* e_first, const int32_t* step, int i, int x,
+                            int r0, int r1, F8 dx, F8 dy) {
+      constexpr int n = num_edges;
+      I8 e[n], e_step[n];
+      for (int k = 0; k < n; ++k) e[k] = e_first[k], e_step[k] = I8(step[k]);
+      for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
+        I8 outside = e[0];
+        for (int k = 1; k < n; ++k) outside = outside | e[k];
+        write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), outside));
+        for (int k = 0; k < n; ++k) e[k] += e_step[k];
+      }
+    };
     for (int by = by0; by < y_last; by += 8) {
+      // The block row's rows [r0, r1) (fewer than 8 only where the box or the tile starts or ends)
+      // decide its classification: E at each column's corners of least and greatest E.
       const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
-      const unsigned outside = ((e_greatest[0] | e_greatest[1] | e_greatest[2]) < I8(0)).bits();
-      const unsigned inside = ~((e_least[0] | e_least[1] | e_least[2]) < I8(0)).bits() & cols;
-      unsigned partial = cols & ~inside & ~outside;
+      unsigned crossing[3], outside_bits = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
+        const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
+        const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
+        const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
+        crossing[k] = (least < I8(0)).bits();
+        outside_bits |= (greatest < I8(0)).bits();
+      }
+      const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
+      unsigned partial = cols & ~inside & ~outside_bits;
       // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
       const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
+      const int i_row = (r0 - ty0) * kTileSize + (bx0 - tx0);
       for (unsigned full = inside; full != 0; full &= full - 1) {
         const int c = __builtin_ctz(full), x = bx0 + 8 * c;
         const F8 dx = dx_at(x);
         F8 dy = dy_first;
-        int i = (r0 - ty0) * kTileSize + (x - tx0);
+        int i = i_row + 8 * c;
         if (c == num_cols - 1) {
           for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
             write8_at(i, x, y, select(last_in, fma(zx, dx, fma(zy, dy, z0)), nan));
@@ -214,22 +239,26 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
       }
       for (; partial != 0; partial &= partial - 1) {
         const int c = __builtin_ctz(partial), x = bx0 + 8 * c;
-        const F8 dx = dx_at(x);
         I8 e[3];
-        for (int k = 0; k < 3; ++k)
-          e[k] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
+        int32_t step[3];
+        int n = 0;
+        for (int k = 0; k < 3; ++k) {
+          if (!((crossing[k] >> c) & 1u)) continue;
+          e[n] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
+          step[n++] = e_step_y[k];
+        }
         if (c == num_cols - 1) e[0] = select(last_in, e[0], I8(-(1 << 30)));
-        F8 dy = dy_first;
-        int i = (r0 - ty0) * kTileSize + (x - tx0);
-        for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
-          write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), e[0] | e[1] | e[2]));
-          for (int k = 0; k < 3; ++k) e[k] += I8(e_step_y[k]);
+        const int i = i_row + 8 * c;
+        const F8 dx = dx_at(x);
+        switch (n) {
+          case 1: partial_rows(std::integral_constant<int, 1>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+          case 2: partial_rows(std::integral_constant<int, 2>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+          default: partial_rows(std::integral_constant<int, 3>{}, e, step, i, x, r0, r1, dx, dy_first); break;
         }
       }
       for (int k = 0; k < 3; ++k) {
         e_block[k] += 8 * e_step_y[k];
-        e_least[k] += I8(8 * e_step_y[k]);
-        e_greatest[k] += I8(8 * e_step_y[k]);
+        e_col[k] += I8(8 * e_step_y[k]);
       }
     }
     return passed;
