@@ -111,32 +111,87 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
   if (extent <= kBlockMaxExtent) {
     // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
     const int x_first = x_min & ~7;
-    I8 e_row[3], e_step_x[3], e_step_y[3];
+    // Per edge: a, b and E at the first sample (x_first, y_first).
+    int32_t edge_a[3], edge_b[3], edge_e[3];
     const int32_t X = 256 * x_first + 128, Y = 256 * y_first + 128;  // 24.8 sample centre
     for (int k = 0; k < 3; ++k) {
       // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates).
       const EdgeFromVertex edge = edge_from_vertex(t, k);
       assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlockEdgeBound);
-      const int32_t e = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
-      e_row[k] = I8(e) + I8::step() * I8(256 * edge.a);
-      e_step_x[k] = I8(8 * 256 * edge.a);
-      e_step_y[k] = I8(256 * edge.b);
+      edge_a[k] = edge.a, edge_b[k] = edge.b;
+      edge_e[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
     }
-    // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
-    // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them. The cut
-    // is a fourth function in the sign test, x_max - 1 - x; without a cut the loop has no mask.
     const F8 dx_first = dx_at(x_first);
     // The number of blocks per row is a template constant for the common small counts: a loop
     // exit that changes from triangle to triangle mispredicts.
     const int num_blocks = (x_max - x_first + 7) / 8;
-    auto rows = [&](auto cut_right, auto fixed_blocks) {
-      const int blocks = fixed_blocks > 0 ? static_cast<int>(fixed_blocks) : num_blocks;
+    if (num_blocks <= 3) {
+      // Each block keeps its own E vectors, stepped row by row. Lanes at or beyond x_max can be
+      // inside the triangle only where the tile (or the grid) cuts it off: they start at E = -2^30
+      // on one edge, which stays negative and in range over the at most 65 row steps of
+      // |256 b| <= 2^22. A horizontal edge (a = 0) holds on every row of [y_first, y_last) (setup
+      // decided those rows) and is not tested; a triangle has at most one.
+      int edge_index[3], num_edges = 0;
+      for (int k = 0; k < 3; ++k) {
+        edge_index[num_edges] = k;
+        num_edges += edge_a[k] != 0;
+      }
+      const M8 last_in = M8::first(x_max - (x_first + 8 * (num_blocks - 1)));
+      const F8 dy_first((static_cast<float>(y_first) + 0.5f) - y0);  // exact, as in z_of_row
+      auto rows = [&](auto fixed_edges, auto fixed_blocks) {
+        constexpr int n = fixed_edges, blocks = fixed_blocks;
+        I8 e[blocks][n], e_step[n];
+        F8 dx[blocks];
+        for (int k = 0; k < n; ++k) {
+          const int j = edge_index[k];
+          e_step[k] = I8(256 * edge_b[j]);
+          const I8 e_lanes = I8(edge_e[j]) + I8::step() * I8(256 * edge_a[j]);
+          for (int b = 0; b < blocks; ++b) e[b][k] = e_lanes + I8(8 * 256 * b * edge_a[j]);
+        }
+        e[blocks - 1][0] = select(last_in, e[blocks - 1][0], I8(-(1 << 30)));
+        for (int b = 0; b < blocks; ++b) dx[b] = dx_first + F8(8.0f * b);  // exact, as stepping by 8
+        F8 dy = dy_first;
+        int i = (y_first - ty0) * kTileSize + (x_first - tx0);
+        for (int y = y_first; y < y_last; ++y, i += kTileSize, dy += F8(1.0f)) {
+          const F8 z_row = fma(zy, dy, z0);
+          for (int b = 0; b < blocks; ++b) {
+            // Covered: every E >= 0 (sign bits clear).
+            I8 outside = e[b][0];
+            for (int k = 1; k < n; ++k) outside = outside | e[b][k];
+            write8_at(i + 8 * b, x_first + 8 * b, y, nan_where_negative(fma(zx, dx[b], z_row), outside));
+            for (int k = 0; k < n; ++k) e[b][k] += e_step[k];
+          }
+        }
+      };
+      auto by_count = [&](auto fixed_edges) {
+        switch (num_blocks) {
+          case 1: return rows(fixed_edges, std::integral_constant<int, 1>{});
+          case 2: return rows(fixed_edges, std::integral_constant<int, 2>{});
+          default: return rows(fixed_edges, std::integral_constant<int, 3>{});
+        }
+      };
+      if (num_edges == 2)
+        by_count(std::integral_constant<int, 2>{});
+      else
+        by_count(std::integral_constant<int, 3>{});
+      return passed;
+    }
+    // Wider boxes (4 to 9 blocks): lanes at or beyond x_max are cut by a fourth function in the
+    // sign test, x_max - 1 - x, where the tile cuts the triangle; without a cut the loop has no
+    // mask.
+    I8 e_row[3], e_step_x[3], e_step_y[3];
+    for (int k = 0; k < 3; ++k) {
+      e_row[k] = I8(edge_e[k]) + I8::step() * I8(256 * edge_a[k]);
+      e_step_x[k] = I8(8 * 256 * edge_a[k]);
+      e_step_y[k] = I8(256 * edge_b[k]);
+    }
+    auto rows = [&](auto cut_right) {
       const I8 cut_row = I8(x_max - 1 - x_first) - I8::step();
       for (int y = y_first; y < y_last; ++y) {
         I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
         const F8 z_row = z_of_row(y);
         F8 dx = dx_first;
-        for (int b = 0; b < blocks; ++b) {
+        for (int b = 0; b < num_blocks; ++b) {
           // Covered: every E >= 0 and left of the cut (sign bits clear).
           I8 outside = e0 | e1 | e2;
           if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
@@ -148,18 +203,10 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
         for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
       }
     };
-    auto by_count = [&](auto cut_right) {
-      switch (num_blocks) {
-        case 1: return rows(cut_right, std::integral_constant<int, 1>{});
-        case 2: return rows(cut_right, std::integral_constant<int, 2>{});
-        case 3: return rows(cut_right, std::integral_constant<int, 3>{});
-        default: return rows(cut_right, std::integral_constant<int, 0>{});
-      }
-    };
     if (x_max == tx1)
-      by_count(std::true_type{});
+      rows(std::true_type{});
     else
-      by_count(std::false_type{});
+      rows(std::false_type{});
     return passed;
   }
 
