@@ -120,17 +120,19 @@ ChosenMethods choose_methods(const Scene& scene, const RenderOptions& options,
   const cosn::Method* exact = cosn::find_method("exact");
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     const double n = effective_shininess(scene.materials[m], options.overrides);
+    // The exponent the shader hands the method (Blinn: n/2 of (N·H)^2), whose bound is S's.
+    const double shader_n = cosn_exponent(effective_model(scene.materials[m], options.overrides), n);
     const cosn::Method* pick = named;
     if (automatic) {
       pick = exact;  // fallback: nothing cheaper is certified
       for (const cosn::Method* c : candidates) {
-        if (c->prepare(n).bound * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
+        if (c->prepare(shader_n).bound * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
           pick = c;
           break;
         }
       }
     }
-    const double bound = pick->prepare(n).bound;
+    const double bound = pick->prepare(shader_n).bound;
     out.methods.push_back(pick);
     out.choices.push_back({material_label(scene, m), std::string(pick->name), n, bound,
                            bound * scale[m] * kLevelsPerLinearUnit});
@@ -167,6 +169,7 @@ class SceneShader {
     }
     if (has_colors) {
       for (int i = 0; i < 3; ++i) s.color[i] = b.varying[kColor + i];
+      s.has_color = true;
     }
     shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
   }

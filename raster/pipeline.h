@@ -49,7 +49,7 @@ struct MaterialChoice {
   std::string material;     // Material::name (or "material K")
   std::string method;       // cos^n method name
   double n = 0;             // exponent after overrides
-  double bound = 0;         // certified max |eval - x^n| for that n
+  double bound = 0;         // certified max |S - x^n| (the method prepared for cosn_exponent)
   double bound_levels = 0;  // bound x max_channel Σ ks·IP·exposure x 255 x 12.92
 };
 

@@ -15,6 +15,10 @@ ShadingModel effective_model(const Material& m, const MaterialOverrides& o) {
   return o.has_model ? o.model : m.model;
 }
 
+double cosn_exponent(ShadingModel model, double n) {
+  return model == ShadingModel::blinn ? 0.5 * n : n;
+}
+
 ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
                                  const MaterialOverrides& o, const cosn::Method& method) {
   ShadingMaterial s;
@@ -25,7 +29,7 @@ ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
   s.ks_tinted = m.ks_tinted;
   s.emissive = m.emissive;
   s.double_sided = m.double_sided;
-  s.cosn = cosn::prepare(method, effective_shininess(m, o));
+  s.cosn = cosn::prepare(method, cosn_exponent(s.model, effective_shininess(m, o)));
   return s;
 }
 

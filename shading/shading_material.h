@@ -17,7 +17,7 @@ struct ShadingMaterial {
   glm::vec3 ks_tinted{0.0f};  // part of ks multiplied by the vertex colour (Material::ks_tinted)
   glm::vec3 emissive{0.0f};  // added as is
   bool double_sided = false;
-  cosn::Prepared cosn;       // cos^n method prepared for this material's exponent
+  cosn::Prepared cosn;       // cos^n method prepared for cosn_exponent(model, n)
 };
 
 // Overrides from the command line / RenderOptions; unset fields keep the material's values.
@@ -31,6 +31,12 @@ struct MaterialOverrides {
 // The exponent the material is shaded with after overrides, clamped to [0, 10000] (DESIGN.md).
 float effective_shininess(const Material& m, const MaterialOverrides& o);
 ShadingModel effective_model(const Material& m, const MaterialOverrides& o);
+
+// The exponent the shader's cos^n method is prepared for, given the model's exponent n: Phong
+// evaluates cosn(R·V, n); Blinn evaluates cosn((N·H)^2, n/2) = (N·H)^n, which spares the square
+// root of |H| per light (shading/phong_blinn.h). A method's certified bound for this exponent,
+// over inputs in [0, 1], is the bound of the specular term S.
+double cosn_exponent(ShadingModel model, double n);
 
 // `ambient_light` is the scene's Ia; `method` is the cos^n method for this material.
 ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,

@@ -54,9 +54,10 @@ Case random_points(std::mt19937& rng, int count) {
   return c;
 }
 
-// Max over lanes/channels of |fast - reference| / (1 + |reference|).
+// Max over lanes/channels of |fast - reference| / (1 + |reference|), seen from `eye`.
 double compare_to_reference(const Material& mat, ShadingModel model, float n,
-                            const std::vector<Light>& lights, const Case& c) {
+                            const std::vector<Light>& lights, const Case& c,
+                            glm::vec3 eye = {0.0f, 0.0f, 5.0f}) {
   MaterialOverrides o;
   o.has_model = true;
   o.model = model;
@@ -67,7 +68,7 @@ double compare_to_reference(const Material& mat, ShadingModel model, float n,
   std::vector<ShadingLight> sl;
   for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
   Viewer viewer;
-  viewer.position = {0.0f, 0.0f, 5.0f};
+  viewer.position = eye;
   test::ReferenceLighting ref;
   ref.lights = lights;
   ref.ambient = glm::dvec3(ambient);
@@ -139,6 +140,48 @@ TEST(PhongBlinn, MoreLightsThanOnePassMatchDoubleReference) {
       EXPECT_LE(compare_to_reference(mat, model, n, lights, c), tolerance)
           << (model == ShadingModel::phong ? "phong" : "blinn") << " n=" << n;
     }
+}
+
+TEST(PhongBlinn, FarFromTheOriginMatchesDoubleReference) {
+  // The scene of ExactMethodMatchesDoubleReference 10^6 times larger (lights 10^12 times
+  // brighter: the same image) and normals 1000 times longer (a scaled instance): Blinn's
+  // unnormalised products (|N'|^2 |dH|^2, about 4 |N'|^2 d^2 |V'|^2 ~ 1e32 here) stay in range.
+  constexpr float kScale = 1e6f;
+  std::mt19937 rng(2024);
+  std::vector<Light> lights = random_lights(rng);
+  for (Light& l : lights) {
+    l.position *= kScale;
+    l.range *= kScale;
+    if (l.type != LightType::directional) l.intensity *= kScale * kScale;
+  }
+  Case c = random_points(rng, 2048);
+  for (glm::vec3& p : c.position) p *= kScale;
+  for (glm::vec3& nn : c.normal) nn *= 1000.0f;
+  Material mat;
+  mat.ks = {0.5f, 0.5f, 0.4f};
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
+    for (float n : {8.0f, 128.0f}) {
+      const double tolerance = 2e-6 + 1.3 * 3e-7 * n;
+      EXPECT_LE(compare_to_reference(mat, model, n, lights, c, glm::vec3(0.0f, 0.0f, 5.0f) * kScale),
+                tolerance)
+          << (model == ShadingModel::phong ? "phong" : "blinn") << " n=" << n;
+    }
+}
+
+TEST(PhongBlinn, EyeAtTheShadedPointMatchesDoubleReference) {
+  // V = 0 within the guard (|V|^2 <= 1e-20, DESIGN.md): Blinn's H is L, Phong's R·V is 0, and
+  // a zero normal faces V = 0 (unlit).
+  std::mt19937 rng(5);
+  const std::vector<Light> lights = random_lights(rng);
+  const glm::vec3 eye(0.0f);
+  Case c = random_points(rng, 64);
+  for (glm::vec3& p : c.position) p *= 5e-11f;  // |V| < 1e-10 m
+  for (int i = 3; i < 64; i += 8) c.normal[i] = glm::vec3(0.0f);
+  Material mat;
+  mat.ks = {0.5f, 0.5f, 0.4f};
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
+    EXPECT_LE(compare_to_reference(mat, model, 32.0f, lights, c, eye), 2e-6 + 1.3 * 3e-7 * 32)
+        << (model == ShadingModel::phong ? "phong" : "blinn");
 }
 
 // Eight identical lanes at `position` with `normal`, one light.
