@@ -77,14 +77,14 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     const float dy = (static_cast<float>(y) + 0.5f) - y0;  // exact, as dx
     return fma(zy, F8(dy), z0);
   };
-  // Depth test and write of the samples `in` of the 8 at (x .. x+7, y), x a multiple of 8: an
-  // aligned full-width read-modify-write (lanes outside `in` keep their values; blocks never
-  // cross a 64-sample tile row).
-  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
-    const int i = (y - ty0) * kTileSize + (x - tx0);
-    const F8 z = fma(zx, dx, z_row);
+  // Depth test and write of the 8 samples at tile index i = (y - ty0) * kTileSize + (x - tx0),
+  // x a multiple of 8: an aligned full-width read-modify-write (blocks never cross a 64-sample tile
+  // row). z holds NaN in the lanes to leave alone: NaN >= old is false, so the one compare is the
+  // coverage and the depth test, and the compiler takes it as the blend mask as it is (an AND of
+  // two masks made it re-derive the mask from its sign bits, one more instruction per block).
+  auto write8_at = [&](int i, int x, int y, F8 z) {
     const F8 old = F8::load(&w.depth[i]);
-    M8 pass = in & (z >= old);
+    M8 pass = z >= old;
     // No early out unless a shader call can be saved: the pass mask is data dependent and a
     // branch on it mispredicts more than the stores below cost.
     if constexpr (kDiscard) {
@@ -100,58 +100,214 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     select(pass, z, old).store(&w.depth[i]);
     select(pass, slot8, I8::load(&w.slot[i])).store(&w.slot[i]);
   };
+  // z with NaN where `outside` has its sign bit set (all ones is a NaN).
+  auto nan_where_negative = [](F8 z, I8 outside) { return as_float(as_int(z) | (outside >> 31)); };
+  const F8 nan(std::numeric_limits<float>::quiet_NaN());
+  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
+    write8_at((y - ty0) * kTileSize + (x - tx0), x, y, select(in, fma(zx, dx, z_row), nan));
+  };
 
-  if (uses_block_path(t)) {
+  const int32_t extent = vertex_box_extent(t);
+  if (extent <= kBlockMaxExtent) {
     // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
     const int x_first = x_min & ~7;
-    I8 e_row[3], e_step_x[3], e_step_y[3];
+    // Per edge: a, b and E at the first sample (x_first, y_first).
+    int32_t edge_a[3], edge_b[3], edge_e[3];
     const int32_t X = 256 * x_first + 128, Y = 256 * y_first + 128;  // 24.8 sample centre
     for (int k = 0; k < 3; ++k) {
       // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates).
       const EdgeFromVertex edge = edge_from_vertex(t, k);
       assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlockEdgeBound);
-      const int32_t e = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
-      e_row[k] = I8(e) + I8::step() * I8(256 * edge.a);
-      e_step_x[k] = I8(8 * 256 * edge.a);
-      e_step_y[k] = I8(256 * edge.b);
+      edge_a[k] = edge.a, edge_b[k] = edge.b;
+      edge_e[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
     }
-    // Lanes at or beyond x_max can be inside the triangle only where the tile (or the grid) cuts
-    // it off; elsewhere x_max is the triangle's own bound and the edge tests reject them. The cut
-    // is a fourth function in the sign test, x_max - 1 - x; without a cut the loop has no mask.
     const F8 dx_first = dx_at(x_first);
     // The number of blocks per row is a template constant for the common small counts: a loop
     // exit that changes from triangle to triangle mispredicts.
     const int num_blocks = (x_max - x_first + 7) / 8;
-    auto rows = [&](auto cut_right, auto fixed_blocks) {
-      const int blocks = fixed_blocks > 0 ? static_cast<int>(fixed_blocks) : num_blocks;
+    if (num_blocks <= 3) {
+      // Each block keeps its own E vectors, stepped row by row. Lanes at or beyond x_max can be
+      // inside the triangle only where the tile (or the grid) cuts it off: they start at E = -2^30
+      // on one edge, which stays negative and in range over the at most 65 row steps of
+      // |256 b| <= 2^22. A horizontal edge (a = 0) holds on every row of [y_first, y_last) (setup
+      // decided those rows) and is not tested; a triangle has at most one.
+      int edge_index[3], num_edges = 0;
+      for (int k = 0; k < 3; ++k) {
+        edge_index[num_edges] = k;
+        num_edges += edge_a[k] != 0;
+      }
+      const M8 last_in = M8::first(x_max - (x_first + 8 * (num_blocks - 1)));
+      const F8 dy_first((static_cast<float>(y_first) + 0.5f) - y0);  // exact, as in z_of_row
+      auto rows = [&](auto fixed_edges, auto fixed_blocks) {
+        constexpr int n = fixed_edges, blocks = fixed_blocks;
+        I8 e[blocks][n], e_step[n];
+        F8 dx[blocks];
+        for (int k = 0; k < n; ++k) {
+          const int j = edge_index[k];
+          e_step[k] = I8(256 * edge_b[j]);
+          const I8 e_lanes = I8(edge_e[j]) + I8::step() * I8(256 * edge_a[j]);
+          for (int b = 0; b < blocks; ++b) e[b][k] = e_lanes + I8(8 * 256 * b * edge_a[j]);
+        }
+        e[blocks - 1][0] = select(last_in, e[blocks - 1][0], I8(-(1 << 30)));
+        for (int b = 0; b < blocks; ++b) dx[b] = dx_first + F8(8.0f * b);  // exact, as stepping by 8
+        F8 dy = dy_first;
+        int i = (y_first - ty0) * kTileSize + (x_first - tx0);
+        for (int y = y_first; y < y_last; ++y, i += kTileSize, dy += F8(1.0f)) {
+          const F8 z_row = fma(zy, dy, z0);
+          for (int b = 0; b < blocks; ++b) {
+            // Covered: every E >= 0 (sign bits clear).
+            I8 outside = e[b][0];
+            for (int k = 1; k < n; ++k) outside = outside | e[b][k];
+            write8_at(i + 8 * b, x_first + 8 * b, y, nan_where_negative(fma(zx, dx[b], z_row), outside));
+            for (int k = 0; k < n; ++k) e[b][k] += e_step[k];
+          }
+        }
+      };
+      auto by_count = [&](auto fixed_edges) {
+        switch (num_blocks) {
+          case 1: return rows(fixed_edges, std::integral_constant<int, 1>{});
+          case 2: return rows(fixed_edges, std::integral_constant<int, 2>{});
+          default: return rows(fixed_edges, std::integral_constant<int, 3>{});
+        }
+      };
+      if (num_edges == 2)
+        by_count(std::integral_constant<int, 2>{});
+      else
+        by_count(std::integral_constant<int, 3>{});
+      return passed;
+    }
+    // Wider boxes (4 to 9 blocks): lanes at or beyond x_max are cut by a fourth function in the
+    // sign test, x_max - 1 - x, where the tile cuts the triangle; without a cut the loop has no
+    // mask.
+    I8 e_row[3], e_step_x[3], e_step_y[3];
+    for (int k = 0; k < 3; ++k) {
+      e_row[k] = I8(edge_e[k]) + I8::step() * I8(256 * edge_a[k]);
+      e_step_x[k] = I8(8 * 256 * edge_a[k]);
+      e_step_y[k] = I8(256 * edge_b[k]);
+    }
+    auto rows = [&](auto cut_right) {
       const I8 cut_row = I8(x_max - 1 - x_first) - I8::step();
       for (int y = y_first; y < y_last; ++y) {
         I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
         const F8 z_row = z_of_row(y);
         F8 dx = dx_first;
-        for (int b = 0; b < blocks; ++b) {
+        for (int b = 0; b < num_blocks; ++b) {
           // Covered: every E >= 0 and left of the cut (sign bits clear).
           I8 outside = e0 | e1 | e2;
           if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
-          write8(x_first + 8 * b, y, dx, z_row, outside > I8(-1));
+          const int x = x_first + 8 * b;
+          write8_at((y - ty0) * kTileSize + (x - tx0), x, y, nan_where_negative(fma(zx, dx, z_row), outside));
           e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
           dx += F8(8.0f);
         }
         for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
       }
     };
-    auto by_count = [&](auto cut_right) {
-      switch (num_blocks) {
-        case 1: return rows(cut_right, std::integral_constant<int, 1>{});
-        case 2: return rows(cut_right, std::integral_constant<int, 2>{});
-        case 3: return rows(cut_right, std::integral_constant<int, 3>{});
-        default: return rows(cut_right, std::integral_constant<int, 0>{});
+    if (x_max == tx1)
+      rows(std::true_type{});
+    else
+      rows(std::false_type{});
+    return passed;
+  }
+
+  if (extent <= kBlock8x8MaxExtent) {
+    // Medium triangle: 8x8 blocks aligned to 8 samples over the tile's part of the box, int32 edge
+    // functions (block_raster.h). Lane c of the classification holds block column
+    // min(c, num_cols - 1) of the current block row.
+    const int bx0 = x_min & ~7, by0 = y_first & ~7;
+    const int num_cols = (x_max - bx0 + 7) / 8;  // 1..8: a tile is 8 blocks wide
+    const unsigned cols = (1u << num_cols) - 1;
+    const I8 col = min(I8::step(), I8(num_cols - 1));
+    const int32_t X = 256 * bx0 + 128, Y = 256 * by0 + 128;  // 24.8 centre of sample (bx0, by0)
+    // Per edge: E at (bx0, by) for the block row by; its steps per block column and per sample
+    // row; E at each column's first centre (lanes); the x offset (0 or 7 samples) of the column's
+    // corner of least E and of greatest E; E per lane of a row.
+    int32_t e_block[3], e_step_x[3], e_step_y[3], least_x[3], greatest_x[3];
+    I8 e_col[3], e_lane[3];
+    for (int k = 0; k < 3; ++k) {
+      const EdgeFromVertex edge = edge_from_vertex(t, k);
+      assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
+      e_block[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
+      e_step_x[k] = 8 * 256 * edge.a;
+      e_step_y[k] = 256 * edge.b;
+      least_x[k] = std::min(7 * 256 * edge.a, 0);
+      greatest_x[k] = std::max(7 * 256 * edge.a, 0);
+      e_col[k] = I8(e_block[k]) + col * I8(e_step_x[k]);
+      e_lane[k] = I8::step() * I8(256 * edge.a);
+    }
+    // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
+    // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
+    // (|256 b| <= 2^23) and does not overflow.
+    const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
+    // The rows of a block that crosses edges, with the n edges that cross it (the others hold at
+    // every sample of the block: not tested).
+    auto partial_rows = [&](auto num_edges, const I8* e_first, const int32_t* step, int i, int x,
+                            int r0, int r1, F8 dx, F8 dy) {
+      constexpr int n = num_edges;
+      I8 e[n], e_step[n];
+      for (int k = 0; k < n; ++k) e[k] = e_first[k], e_step[k] = I8(step[k]);
+      for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
+        I8 outside = e[0];
+        for (int k = 1; k < n; ++k) outside = outside | e[k];
+        write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), outside));
+        for (int k = 0; k < n; ++k) e[k] += e_step[k];
       }
     };
-    if (x_max == tx1)
-      by_count(std::true_type{});
-    else
-      by_count(std::false_type{});
+    for (int by = by0; by < y_last; by += 8) {
+      // The block row's rows [r0, r1) (fewer than 8 only where the box or the tile starts or ends)
+      // decide its classification: E at each column's corners of least and greatest E.
+      const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
+      unsigned crossing[3], outside_bits = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
+        const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
+        const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
+        const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
+        crossing[k] = (least < I8(0)).bits();
+        outside_bits |= (greatest < I8(0)).bits();
+      }
+      const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
+      unsigned partial = cols & ~inside & ~outside_bits;
+      // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
+      const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
+      const int i_row = (r0 - ty0) * kTileSize + (bx0 - tx0);
+      for (unsigned full = inside; full != 0; full &= full - 1) {
+        const int c = __builtin_ctz(full), x = bx0 + 8 * c;
+        const F8 dx = dx_at(x);
+        F8 dy = dy_first;
+        int i = i_row + 8 * c;
+        if (c == num_cols - 1) {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, select(last_in, fma(zx, dx, fma(zy, dy, z0)), nan));
+        } else {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, fma(zx, dx, fma(zy, dy, z0)));
+        }
+      }
+      for (; partial != 0; partial &= partial - 1) {
+        const int c = __builtin_ctz(partial), x = bx0 + 8 * c;
+        I8 e[3];
+        int32_t step[3];
+        int n = 0;
+        for (int k = 0; k < 3; ++k) {
+          if (!((crossing[k] >> c) & 1u)) continue;
+          e[n] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
+          step[n++] = e_step_y[k];
+        }
+        if (c == num_cols - 1) e[0] = select(last_in, e[0], I8(-(1 << 30)));
+        const int i = i_row + 8 * c;
+        const F8 dx = dx_at(x);
+        switch (n) {
+          case 1: partial_rows(std::integral_constant<int, 1>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+          case 2: partial_rows(std::integral_constant<int, 2>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+          default: partial_rows(std::integral_constant<int, 3>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        e_block[k] += 8 * e_step_y[k];
+        e_col[k] += I8(8 * e_step_y[k]);
+      }
+    }
     return passed;
   }
 
@@ -188,7 +344,7 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     F8 dx = dx_at(x);
     write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
     for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
-      write8(x, y, dx, z_row, M8(true));
+      write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
     if (x < x_right) write8(x, y, dx, z_row, M8::first(x_right - x));
   }
   return passed;
