@@ -223,7 +223,7 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     // row; E at each column's first centre (lanes); the x offset (0 or 7 samples) of the column's
     // corner of least E and of greatest E; E per lane of a row.
     int32_t e_block[3], e_step_x[3], e_step_y[3], least_x[3], greatest_x[3];
-    I8 e_col[3], e_lane[3];
+    I8 e_col[3], e_lane[3], e_least_8[3], e_greatest_8[3];
     for (int k = 0; k < 3; ++k) {
       const EdgeFromVertex edge = edge_from_vertex(t, k);
       assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
@@ -234,6 +234,9 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
       greatest_x[k] = std::max(7 * 256 * edge.a, 0);
       e_col[k] = I8(e_block[k]) + col * I8(e_step_x[k]);
       e_lane[k] = I8::step() * I8(256 * edge.a);
+      // The offsets of the corners of least and greatest E of a whole 8x8 block.
+      e_least_8[k] = I8(least_x[k] + std::min(7 * e_step_y[k], 0));
+      e_greatest_8[k] = I8(greatest_x[k] + std::max(7 * e_step_y[k], 0));
     }
     // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
     // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
@@ -258,13 +261,20 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
       // decide its classification: E at each column's corners of least and greatest E.
       const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
       unsigned crossing[3], outside_bits = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
-        const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
-        const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
-        const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
-        crossing[k] = (least < I8(0)).bits();
-        outside_bits |= (greatest < I8(0)).bits();
+      if (r0 == by && r1 == by + 8) {
+        for (int k = 0; k < 3; ++k) {
+          crossing[k] = ((e_col[k] + e_least_8[k]) < I8(0)).bits();
+          outside_bits |= ((e_col[k] + e_greatest_8[k]) < I8(0)).bits();
+        }
+      } else {
+        for (int k = 0; k < 3; ++k) {
+          const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
+          const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
+          const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
+          const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
+          crossing[k] = (least < I8(0)).bits();
+          outside_bits |= (greatest < I8(0)).bits();
+        }
       }
       const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
       unsigned partial = cols & ~inside & ~outside_bits;
