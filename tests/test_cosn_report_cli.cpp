@@ -59,16 +59,16 @@ TEST_F(CosnReportCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
 }
 
 // Ctrl-C in the middle of the measurements: the run stops at the end of its current step with
-// exit 130, and the folder is as it was (no staging folder, no half a report). timeout sends
-// the SIGINT 2 s in, while the 30 exponents at 0.5 s per benchmark entry are still measured.
+// exit 130, and the folder is as it was (no staging folder, no half a report). The SIGINT comes
+// as soon as the run has begun, with 30 exponents at 0.5 s per benchmark entry to measure.
 TEST_F(CosnReportCli, InterruptedRunExits130AndLeavesTheFolderAsItWas) {
   const fs::path out = dir / "report";
   fs::create_directories(out);
   std::ofstream(out / "report.html") << "old report";
   std::string ns = "1";
   for (int n = 2; n <= 30; ++n) ns += ',' + std::to_string(n);
-  const CommandResult r = specula_interrupted_after(
-      2, "cosn report --methods schlick --min-time 0.5 --n " + ns + " --out " + q(out));
+  const CommandResult r = specula_interrupted_once_staging(
+      out, "cosn report --methods schlick --min-time 0.5 --n " + ns + " --out " + q(out));
   if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
     GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
   EXPECT_EQ(r.exit_code, 130) << r.output;

@@ -45,13 +45,13 @@ TEST_F(ProfileCli, WritesOneRowPerMethodAndExponentWithRealErrors) {
     EXPECT_EQ(e.path().filename().string().rfind(".specula-staging", 0), std::string::npos);
 }
 
-// Ctrl-C (here SIGINT from timeout, 2 s in, with 40 exponents still to render): exit 130 at the
-// end of the current step, and the folder is left as it was.
+// Ctrl-C (here SIGINT once the run has begun, with 40 exponents to render): exit 130 at the end
+// of the current step, and the folder is left as it was.
 TEST_F(ProfileCli, InterruptedRunExits130AndWritesNothing) {
   std::string ns = "1";
   for (int n = 2; n <= 40; ++n) ns += ',' + std::to_string(n);
-  const CommandResult r = specula_interrupted_after(
-      2, "profile sphere:1000 --width 320 --height 180 --repeat 20 --n " + ns + " --out " + q(dir.path));
+  const CommandResult r = specula_interrupted_once_staging(
+      dir.path, "profile sphere:1000 --width 320 --height 180 --repeat 20 --n " + ns + " --out " + q(dir.path));
   if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
     GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
   EXPECT_EQ(r.exit_code, 130) << r.output;

@@ -15,13 +15,18 @@ CommandResult CliTest::specula(const std::string& args) const {
   return run_command(shell_quote(cli_path()) + " " + args);
 }
 
-CommandResult CliTest::specula_interrupted_after(int seconds, const std::string& args) const {
-  std::string command = "timeout --preserve-status -s INT ";
-  command += std::to_string(seconds);
-  command += ' ';
+CommandResult CliTest::specula_interrupted_once_staging(const std::filesystem::path& folder,
+                                                        const std::string& args) const {
+  // Polls every 50 ms for up to 2 minutes, and stops waiting if the program has already ended.
+  // In a subshell, so that run_command's 2>&1 covers the program's stderr too.
+  std::string command = "( ";
   command += shell_quote(cli_path());
   command += ' ';
   command += args;
+  command += " & pid=$!; i=0; while [ ! -d ";
+  command += shell_quote(folder.string());
+  command += "/.specula-staging-$pid ] && kill -0 $pid 2>/dev/null && [ $i -lt 2400 ]; do "
+             "sleep 0.05; i=$((i+1)); done; kill -INT $pid 2>/dev/null; wait $pid )";
   return run_command(command);
 }
 

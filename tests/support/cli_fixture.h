@@ -20,9 +20,11 @@ class CliTest : public ::testing::Test {
   void SetUp() override;
   // Runs `specula ARGS` through /bin/sh (quote paths in ARGS with q()); stdout and stderr together.
   CommandResult specula(const std::string& args) const;
-  // The same, sent SIGINT (what Ctrl-C sends) `seconds` after it starts; exit_code is then the
-  // program's own status (130 when it died of the signal or reported it).
-  CommandResult specula_interrupted_after(int seconds, const std::string& args) const;
+  // The same, in the background, sent SIGINT (what Ctrl-C sends) as soon as its staging folder
+  // (apps/staging_folder.h) appears in `folder`, so the signal always finds the command past its
+  // start-up whatever the load; exit_code is the program's status.
+  CommandResult specula_interrupted_once_staging(const std::filesystem::path& folder,
+                                                 const std::string& args) const;
   // The shell-quoted path of `name` in this test's folder.
   std::string out(const std::string& name) const { return q(dir / name); }
   static std::string q(const std::filesystem::path& path) { return shell_quote(path.string()); }
