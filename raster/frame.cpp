@@ -87,7 +87,8 @@ Frame::Frame(const FrameDesc& desc) : state_(std::make_unique<State>()) {
   s.viewport = {desc.width * desc.ssaa, desc.height * desc.ssaa};
   s.tiles_x = (s.viewport.width + kTileSize - 1) / kTileSize;
   s.tiles_y = (s.viewport.height + kTileSize - 1) / kTileSize;
-  s.bins.resize(static_cast<std::size_t>(s.tiles_x) * s.tiles_y);
+  s.bin_start.assign(static_cast<std::size_t>(s.num_tiles()) + 1, 0);
+  s.scratch.bin_count.assign(static_cast<std::size_t>(s.num_tiles()), 0);
 }
 
 Frame::~Frame() = default;
@@ -103,7 +104,8 @@ void Frame::reset() {
   s.slot_draw.clear();
   s.planes.clear();
   s.triangles.clear();
-  for (auto& bin : s.bins) bin.clear();
+  s.bin_slots.clear();
+  std::fill(s.bin_start.begin(), s.bin_start.end(), 0);
   s.stats = FrameStats{};
 }
 int Frame::tiles_x() const { return state_->tiles_x; }
@@ -246,7 +248,11 @@ class DrawSetup {
     auto tile_of = [](int v) { return static_cast<int>(static_cast<unsigned>(v) / kTileSize); };
     const int tx0 = tile_of(t.x_begin), tx1 = tile_of(t.x_end - 1);
     const int ty0 = tile_of(t.y_begin), ty1 = tile_of(t.y_end - 1);
-    auto push = [&](int tx, int ty) { s_.bins[static_cast<std::size_t>(ty) * s_.tiles_x + tx].push_back(slot); };
+    auto push = [&](int tx, int ty) {
+      const uint32_t tile = static_cast<uint32_t>(ty * s_.tiles_x + tx);
+      s_.scratch.bin_entries.push_back((uint64_t{tile} << 32) | slot);
+      ++s_.scratch.bin_count[tile];
+    };
     // One row or column of tiles: the triangle spans its box, so it crosses every tile border
     // inside it and reaches into each of these tiles (bins may hold a triangle that covers no
     // sample of the tile; the raster pass tests every sample exactly).
@@ -283,6 +289,37 @@ class DrawSetup {
   const SetupDraw setup_;
 };
 
+// Sorts prepare()'s bin entries into the frame's bins (counting sort, stable: each bin keeps
+// submission order), after the entries of an earlier prepare() of the same frame.
+void finish_bins(Frame::State& s) {
+  UninitializedVector<uint64_t>& entries = s.scratch.bin_entries;
+  if (entries.empty()) return;
+  std::vector<uint32_t>& cursor = s.scratch.bin_count;  // counts in, write positions out
+  const int tiles = s.num_tiles();
+  const bool merge = !s.bin_slots.empty();
+  UninitializedVector<uint32_t> old_slots;
+  std::vector<uint32_t> old_start;
+  if (merge) old_slots.swap(s.bin_slots), old_start = s.bin_start;
+  uint32_t total = 0;
+  for (int t = 0; t < tiles; ++t) {
+    const uint32_t old = merge ? old_start[t + 1] - old_start[t] : 0;
+    s.bin_start[t] = total;
+    const uint32_t added = cursor[t];
+    cursor[t] = total + old;
+    total += old + added;
+  }
+  s.bin_start[tiles] = total;
+  s.bin_slots.resize(total);
+  if (merge)
+    for (int t = 0; t < tiles; ++t)
+      std::copy(old_slots.begin() + old_start[t], old_slots.begin() + old_start[t + 1],
+                s.bin_slots.begin() + s.bin_start[t]);
+  uint32_t* slots = s.bin_slots.data();
+  for (const uint64_t e : entries) slots[cursor[e >> 32]++] = static_cast<uint32_t>(e);
+  std::fill(cursor.begin(), cursor.end(), 0);
+  entries.clear();
+}
+
 }  // namespace
 
 void Frame::prepare() {
@@ -307,6 +344,7 @@ void Frame::prepare() {
     s.stats.triangles_in += draw.indices.size() / 3;
     DrawSetup(s, draw, volume, used).run();
   }
+  finish_bins(s);
   s.slot_draw.resize(used);
   s.triangles.resize(used);
   s.planes.resize(used * stride);
@@ -319,7 +357,7 @@ void Frame::render_tiles_erased(const ShaderCalls& shader, const Target& target,
   const State& s = *state_;
   TileWorker::State& w = *worker.state_;
   first = std::max(first, 0);
-  last = std::min(last, static_cast<int>(s.bins.size()));
+  last = std::min(last, s.num_tiles());
   for (int tile = first; tile < last; ++tile) {
     const auto t0 = std::chrono::steady_clock::now();
     rasterize_tile(s, tile, shader, w);
@@ -338,7 +376,7 @@ void Frame::rasterize_tiles(int first, int last, TileWorker& worker) const {
   const State& s = *state_;
   TileWorker::State& w = *worker.state_;
   first = std::max(first, 0);
-  last = std::min(last, static_cast<int>(s.bins.size()));
+  last = std::min(last, s.num_tiles());
   const ShaderCalls none;
   const auto t0 = std::chrono::steady_clock::now();
   for (int tile = first; tile < last; ++tile) rasterize_tile(s, tile, none, w);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "raster/default_init_allocator.h"
@@ -40,6 +41,10 @@ struct PrepareScratch {
   ScreenVertices screen;   // the draw's vertices
   ScreenVertices clipped;  // the polygon of the triangle being clipped
   UninitializedVector<unsigned> outcode;  // per vertex
+  // Binning in two passes: setup appends (tile << 32 | slot) here in submission order and counts
+  // per tile; prepare()'s end sorts them into the frame's bins (finish_bins in frame.cpp).
+  UninitializedVector<uint64_t> bin_entries;
+  std::vector<uint32_t> bin_count;  // per tile: entries of bin_entries, then write cursor
 };
 
 struct Frame::State {
@@ -55,11 +60,18 @@ struct Frame::State {
   UninitializedVector<RasterTriangle> triangles;  // by slot
   // Per tile (row-major): the slots of the triangles that touch it, in submission order (4 bytes
   // an entry: appending 64-byte copies to ~500 bins missed the cache on nearly every append).
-  std::vector<std::vector<uint32_t>> bins;
+  // One frame-wide array: tile t's bin is bin_slots[bin_start[t], bin_start[t + 1]) (per-tile
+  // vectors cost a capacity check and a scattered header update per append).
+  UninitializedVector<uint32_t> bin_slots;
+  std::vector<uint32_t> bin_start;  // tiles + 1 entries
+  int num_tiles() const { return tiles_x * tiles_y; }
+  std::span<const uint32_t> bin(int tile) const {
+    return {bin_slots.data() + bin_start[tile], bin_start[tile + 1] - bin_start[tile]};
+  }
   // What the other passes read of a bin (its layout is the raster pass's business).
-  bool bin_empty(int tile) const { return bins[tile].empty(); }
-  uint32_t bin_first_slot(int tile) const { return bins[tile].front(); }  // bin not empty
-  uint32_t bin_last_slot(int tile) const { return bins[tile].back(); }
+  bool bin_empty(int tile) const { return bin_start[tile] == bin_start[tile + 1]; }
+  uint32_t bin_first_slot(int tile) const { return bin_slots[bin_start[tile]]; }  // bin not empty
+  uint32_t bin_last_slot(int tile) const { return bin_slots[bin_start[tile + 1] - 1]; }
   FrameStats stats;
   PrepareScratch scratch;
 };

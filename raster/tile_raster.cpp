@@ -377,7 +377,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   // The bin holds slots into the frame's triangle array: the reads are scattered, so each record
   // is prefetched kPrefetch triangles ahead.
   constexpr std::size_t kPrefetch = 16;
-  const std::vector<uint32_t>& bin = frame.bins[tile];
+  const std::span<const uint32_t> bin = frame.bin(tile);
   const RasterTriangle* triangles = frame.triangles.data();
   for (std::size_t i = 0; i < bin.size(); ++i) {
     if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);

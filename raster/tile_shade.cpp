@@ -92,7 +92,7 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   {
     const float* planes = frame.planes.data();
     const int last_byte = plane_depth(nv) * static_cast<int>(sizeof(float)) - 1;
-    for (const uint32_t s : frame.bins[tile]) {
+    for (const uint32_t s : frame.bin(tile)) {
       const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
       for (int at = 0; at < last_byte; at += 64) __builtin_prefetch(record + at);
       __builtin_prefetch(record + last_byte);

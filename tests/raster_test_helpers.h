@@ -28,14 +28,16 @@ struct CoverageRecorder {
 };
 
 // Renders draws (as if each set needs_discard) and returns the (draw, sample) hits, sorted, or
-// in the order produced (tile by tile; per sample in submission order).
+// in the order produced (tile by tile; per sample in submission order). prepare_each_draw calls
+// prepare() after every add_draw() instead of once.
 inline std::vector<std::pair<uint32_t, uint32_t>> record_coverage(
     const raster::FrameDesc& desc, const std::vector<raster::DrawInput>& draws, int first_tile = 0,
-    int last_tile = -1, bool sorted = true) {
+    int last_tile = -1, bool sorted = true, bool prepare_each_draw = false) {
   raster::Frame frame(desc);
   for (raster::DrawInput d : draws) {
     d.needs_discard = true;
     frame.add_draw(d);
+    if (prepare_each_draw) frame.prepare();
   }
   frame.prepare();
   std::vector<std::pair<uint32_t, uint32_t>> hits;

@@ -376,6 +376,20 @@ TEST(RasterCoverage, MixedTrianglesOfOneDrawMatchOracleInSubmissionOrder) {
   }
 }
 
+// prepare() once per draw appends each draw's bins after the earlier draws' (the same hits, in the
+// same order, as one prepare() of all of them).
+TEST(RasterCoverage, PreparingDrawByDrawKeepsSubmissionOrder) {
+  std::mt19937 rng(4242);
+  const Batch b = make_batch(rng, 0, 800);
+  ASSERT_GT(b.draws.size(), 2u);
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH;
+  const auto once = record_coverage(desc, b.draws, 0, -1, false);
+  const auto stepwise = record_coverage(desc, b.draws, 0, -1, false, true);
+  EXPECT_GT(once.size(), 10000u);
+  EXPECT_EQ(once, stepwise);
+}
+
 // The visibility-buffer path (no discard) covers the same samples as the oracle's union.
 TEST(RasterCoverage, VisibilityPathCoversOracleUnion) {
   std::mt19937 rng(777);
