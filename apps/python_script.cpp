@@ -52,8 +52,12 @@ void PythonScript::run(const std::vector<std::string>& args) const {
   for (const std::string& a : args) command += " " + quoted(a);
   const int status = std::system(command.c_str());
   // system() ignores SIGINT in this process while the script runs: a Ctrl-C shows only as the
-  // script's death by that signal.
-  if (status != -1 && WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))
+  // script's death by that signal (or as /bin/sh's exit status 128 + signal, when the shell
+  // does not exec the script).
+  auto is_interrupt = [](int signal) { return signal == SIGINT || signal == SIGTERM; };
+  if (status != -1 && ((WIFSIGNALED(status) && is_interrupt(WTERMSIG(status))) ||
+                       (WIFEXITED(status) && WEXITSTATUS(status) > 128 &&
+                        is_interrupt(WEXITSTATUS(status) - 128))))
     throw Interrupted();
   if (status != 0)
     throw Failure("chart script '" + script.filename().string() + "' failed");

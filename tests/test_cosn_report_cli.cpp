@@ -77,6 +77,24 @@ TEST_F(CosnReportCli, InterruptedRunExits130AndLeavesTheFolderAsItWas) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
 }
 
+// Ctrl-C while the chart script runs: system() ignores SIGINT in specula then, so only the
+// script's death by the signal tells; that too exits 130 and writes nothing. The "Python" here
+// passes the matplotlib probe and dies of SIGINT when asked to run the script.
+TEST_F(CosnReportCli, ChartScriptKilledByInterruptExits130AndWritesNothing) {
+  const fs::path out = dir / "report";
+  const fs::path python = dir / "python-killed-by-sigint";
+  std::ofstream(python) << "#!/bin/sh\n[ \"$1\" = -c ] && exit 0\nkill -INT $$\n";
+  fs::permissions(python, fs::perms::owner_all);
+  std::string command = "SPECULA_PYTHON=" + q(python);
+  command += ' ';
+  command += shell_quote(cli_path());
+  command += " cosn report --methods schlick --n 8 --min-time 0.001 --out " + q(out);
+  const CommandResult r = run_command(command);
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted; nothing was written"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(out)) << "the staging folder or a file was left in " << out;
+}
+
 // SPECULA_PYTHON names the interpreter: one without matplotlib is an error before any work,
 // not a silent fall-back to another Python.
 TEST_F(CosnReportCli, PythonWithoutMatplotlibIsAClearErrorBeforeAnyWork) {
