@@ -1,9 +1,12 @@
-// Which triangles the rasterization pass draws with the small-triangle block test instead of
+// Which triangles the rasterization pass draws with block tests of the edge functions instead of
 // the span walk, and why their edge functions fit int32 lanes.
-// Block test: E(X, Y) = a X + b Y + c (triangle_setup.h: 1/65536 sample^2) evaluated at every
-// sample centre of the triangle's sample box in 8x1 blocks aligned to 8 samples, E >= 0 for all
-// three edges = covered. Exactly the same predicate as the span walk, without its divisions; the
-// way Intel's Masked Software Occlusion Culling and llvmpipe get their small-triangle speed.
+// Block test: E(X, Y) = a X + b Y + c (triangle_setup.h: 1/65536 sample^2) evaluated at sample
+// centres in 8x1 blocks aligned to 8 samples, E >= 0 for all three edges = covered. Exactly the
+// same predicate as the span walk, without its divisions; the way Intel's Masked Software
+// Occlusion Culling and llvmpipe get their small-triangle speed. Two paths: small triangles
+// (vertex box <= 64 samples) walk every block of their box, up to 3 per row (horizontal edges are
+// not tested: setup decided their rows; lanes that the tile cuts off get E = -2^30 on one edge,
+// whose range tile_raster.cpp states); medium ones (<= 128 samples) classify 8x8 blocks first.
 // Source: J. Pineda, SIGGRAPH 1988; N. Capens, "Advanced rasterization", 2004 (block tests).
 #pragma once
 
@@ -51,6 +54,5 @@ inline int32_t vertex_box_extent(const RasterTriangle& t) {
   const int32_t height = std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]});
   return std::max(width, height);
 }
-inline bool uses_block_path(const RasterTriangle& t) { return vertex_box_extent(t) <= kBlockMaxExtent; }
 
 }  // namespace specula::raster

@@ -71,7 +71,9 @@ struct TileWorker::State {
   alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
   // Linear RGB of the covered samples (shading pass): at ssaa 1 entry v is the v-th covered
   // sample in row-major order, at ssaa > 1 entry i is sample i (tile_shade.cpp).
-  alignas(64) float color[3][kTileSamples + 8];
+  // Zeroed once: the resolve's 8-wide loads may read past the last written entry (those lanes
+  // are dropped), and they should read initialised floats.
+  alignas(64) float color[3][kTileSamples + 8] = {};
   std::vector<int32_t> visible;                // sample indices to shade, grouped by draw
   std::vector<uint32_t> group_count;           // counting sort of samples by draw
   std::vector<uint32_t> group_fill;            // its write positions

@@ -115,7 +115,8 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     int32_t edge_a[3], edge_b[3], edge_e[3];
     const int32_t X = 256 * x_first + 128, Y = 256 * y_first + 128;  // 24.8 sample centre
     for (int k = 0; k < 3; ++k) {
-      // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates).
+      // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates; the
+      // cut lanes set to -2^30 below are the one exception, with their own range argument).
       const EdgeFromVertex edge = edge_from_vertex(t, k);
       assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlockEdgeBound);
       edge_a[k] = edge.a, edge_b[k] = edge.b;

@@ -204,7 +204,6 @@ inline F8 gather_masked(const float* base, I8 idx, M8 m, F8 otherwise) {
   return r;
 }
 
-// Transposes eight rows of eight lanes in place: afterwards m[i][j] is what m[j][i] was.
 // Lane i of the result is lane idx[i] & 7 of a (as the AVX2 permutevar8x32).
 inline F8 permute(F8 a, I8 idx) {
   F8 r;
@@ -217,6 +216,7 @@ inline I8 permute(I8 a, I8 idx) {
   return r;
 }
 
+// Transposes eight rows of eight lanes in place: afterwards m[i][j] is what m[j][i] was.
 inline void transpose8(F8 m[8]) {
   for (int i = 0; i < 8; ++i)
     for (int j = i + 1; j < 8; ++j) std::swap(m[i].v[j], m[j].v[i]);

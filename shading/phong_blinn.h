@@ -45,8 +45,8 @@ struct Viewer {
 // Eight samples of a surface, world space.
 struct SurfaceLanes {
   F8 position[3];
-  F8 normal[3];                   // interpolated; any length (renormalised here)
-  F8 color[3] = {1.0f, 1.0f, 1.0f};  // vertex colour, linear; read only when has_color
+  F8 normal[3];                   // interpolated; any length (the shader divides by it)
+  F8 color[3] = {1.0f, 1.0f, 1.0f};  // vertex colour, linear; IGNORED unless has_color is set
   bool has_color = false;            // false: colour 1 (the shader skips its arithmetic)
 };
 
@@ -92,8 +92,9 @@ inline void add_specular(const ShadingMaterial& m, LitLights& lit, F8 specular[3
 //    and the material's method is prepared for n/2 (cosn_exponent): (x^2)^(n/2) = x^n, and the
 //    method's certified bound for n/2 over inputs in [0, 1] is the bound of this S. No sqrt for
 //    |H|; N·L = N'·L / (|N'| d) with one division. |N'|^2 |dH|^2 is about 4 |N'|^2 d^2 |V'|^2:
-//    in float range while |N'|·d·|V'| < 1e19 (e.g. unit normals and d, |V'| < 3e9 m); beyond it
-//    that light's highlight reads as 0 (never NaN: cos^n maps NaN to 0).
+//    in float range while 1e-19 < |N'|·d·|V'| < 1e19 (e.g. unit normals and d, |V'| between
+//    1e-19 and 3e9 m; below, the product flushes to 0 under FTZ); outside it that light's
+//    highlight reads as 0 (never NaN: cos^n maps NaN to 0).
 // The sign of N·L is known before d, so a light that lights no lane costs no sqrt.
 template <ShadingModel kModel>
 inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> lights,
