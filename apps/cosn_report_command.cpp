@@ -29,9 +29,9 @@
 #include "apps/command.h"
 #include "apps/cosn_cli.h"
 #include "apps/cosn_peers.h"
+#include "apps/interruption.h"
 #include "apps/progress_bar.h"
 #include "apps/python_script.h"
-#include "apps/interruption.h"
 #include "apps/staging_folder.h"
 
 namespace specula::cli {

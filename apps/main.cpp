@@ -45,12 +45,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and a pointer to --help
     return kExitUsage;
-  } catch (const Interrupted& e) {  // e.g. the chart script died of Ctrl-C (system() ignored it here)
-    std::fprintf(stderr, "specula: %s\n", e.what());
-    return kExitInterrupted;
   } catch (const Failure& e) {
-    // A step killed by the same Ctrl-C may fail with its own message: the cause is the signal.
-    if (InterruptionScope::interrupted()) {
+    // Interrupted (e.g. the chart script died of Ctrl-C, which system() kept from specula), or a
+    // step that the same Ctrl-C made fail with its own message: the cause is the signal.
+    if (dynamic_cast<const Interrupted*>(&e) != nullptr || InterruptionScope::interrupted()) {
       std::fprintf(stderr, "specula: %s\n", Interrupted().what());
       return kExitInterrupted;
     }

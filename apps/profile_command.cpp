@@ -25,10 +25,10 @@
 #include "apps/command.h"
 #include "apps/cosn_cli.h"
 #include "apps/image_output.h"
+#include "apps/interruption.h"
 #include "apps/progress_bar.h"
 #include "apps/python_script.h"
 #include "apps/scene_argument.h"
-#include "apps/interruption.h"
 #include "apps/staging_folder.h"
 #include "raster/pipeline.h"
 

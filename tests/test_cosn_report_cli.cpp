@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "tests/support/cli_fixture.h"
-#include "tests/support/paths.h"
 
 namespace specula::test {
 namespace {
@@ -85,11 +84,8 @@ TEST_F(CosnReportCli, ChartScriptKilledByInterruptExits130AndWritesNothing) {
   const fs::path python = dir / "python-killed-by-sigint";
   std::ofstream(python) << "#!/bin/sh\n[ \"$1\" = -c ] && exit 0\nkill -INT $$\n";
   fs::permissions(python, fs::perms::owner_all);
-  std::string command = "SPECULA_PYTHON=" + q(python);
-  command += ' ';
-  command += shell_quote(cli_path());
-  command += " cosn report --methods schlick --n 8 --min-time 0.001 --out " + q(out);
-  const CommandResult r = run_command(command);
+  const CommandResult r = specula_with("SPECULA_PYTHON=" + q(python),
+                                       "cosn report --methods schlick --n 8 --min-time 0.001 --out " + q(out));
   EXPECT_EQ(r.exit_code, 130) << r.output;
   EXPECT_NE(r.output.find("interrupted; nothing was written"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::is_empty(out)) << "the staging folder or a file was left in " << out;
@@ -99,10 +95,8 @@ TEST_F(CosnReportCli, ChartScriptKilledByInterruptExits130AndWritesNothing) {
 // not a silent fall-back to another Python.
 TEST_F(CosnReportCli, PythonWithoutMatplotlibIsAClearErrorBeforeAnyWork) {
   const fs::path out = dir / "report";
-  std::string command = "SPECULA_PYTHON=/bin/false ";
-  command += shell_quote(cli_path());
-  command += " cosn report --methods schlick --n 8 --out " + q(out);
-  const CommandResult r = run_command(command);
+  const CommandResult r =
+      specula_with("SPECULA_PYTHON=/bin/false", "cosn report --methods schlick --n 8 --out " + q(out));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("SPECULA_PYTHON='/bin/false'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("matplotlib"), std::string::npos) << r.output;

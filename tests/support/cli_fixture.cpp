@@ -15,6 +15,15 @@ CommandResult CliTest::specula(const std::string& args) const {
   return run_command(shell_quote(cli_path()) + " " + args);
 }
 
+CommandResult CliTest::specula_with(const std::string& environment, const std::string& args) const {
+  std::string command = environment;
+  command += ' ';
+  command += shell_quote(cli_path());
+  command += ' ';
+  command += args;
+  return run_command(command);
+}
+
 CommandResult CliTest::specula_interrupted_once_staging(const std::filesystem::path& folder,
                                                         const std::string& args) const {
   // Polls every 50 ms for up to 2 minutes, and stops waiting if the program has already ended.

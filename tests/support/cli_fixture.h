@@ -20,6 +20,8 @@ class CliTest : public ::testing::Test {
   void SetUp() override;
   // Runs `specula ARGS` through /bin/sh (quote paths in ARGS with q()); stdout and stderr together.
   CommandResult specula(const std::string& args) const;
+  // The same with `environment` (e.g. "SPECULA_PYTHON=/bin/false", shell-quoted values) set.
+  CommandResult specula_with(const std::string& environment, const std::string& args) const;
   // The same, in the background, sent SIGINT (what Ctrl-C sends) as soon as its staging folder
   // (apps/staging_folder.h) appears in `folder`, so the signal always finds the command past its
   // start-up whatever the load; exit_code is the program's status.
