@@ -8,6 +8,7 @@
 
 #include "raster/default_init_allocator.h"
 
+#include "raster/depth_bound.h"
 #include "raster/frame.h"
 #include "raster/snap.h"
 #include "raster/triangle_setup.h"
@@ -81,6 +82,9 @@ struct TileWorker::State {
   // Visibility buffer, row-major 64 x 64 samples, +8 so an 8-wide access at a row end stays inside.
   alignas(64) float depth[kTileSamples + 8];   // reversed-Z; -inf where nothing was drawn
   alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
+  // Per 8x8 block (row-major, 8 x 8 blocks), a lower bound of its depths (depth_bound.h); -inf
+  // after the clear. +8 so an 8-wide load at any block of a block row stays inside.
+  alignas(32) float depth_bound[kBoundBlocks + 8];
   // Linear RGB of the covered samples (shading pass): at ssaa 1 entry v is the v-th covered
   // sample in row-major order, at ssaa > 1 entry i is sample i (tile_shade.cpp).
   // Zeroed once: the resolve's 8-wide loads may read past the last written entry (those lanes

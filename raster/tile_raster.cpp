@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include "raster/block_raster.h"
+#include "raster/depth_bound.h"
 #include "raster/fixed_point.h"
 #include "raster/frame_state.h"
 #include "raster/interpolate.h"
@@ -243,6 +244,13 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
     // (|256 b| <= 2^23) and does not overflow.
     const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
+    // Hierarchical depth (depth_bound.h): lane c of a block row's bounds is block column c from
+    // bx0; dx of each column's first sample (exact, as dx_at). A block inside all edges over its
+    // 8 rows is covered whole: all 64 centres are in the triangle, so in its sample box (samples
+    // the last column's lanes cut off lie past the grid: there are none).
+    const BlockDepthRange block_z(zx, zy, z0, t.zx, t.zy);
+    const F8 dx_cols = dx_at(bx0) - to_float(I8::step()) + to_float(I8::step() * I8(8));
+    float* const bound_row0 = &w.depth_bound[(by0 - ty0) / 8 * kBoundBlocksPerRow + (bx0 - tx0) / 8];
     // The rows of a block that crosses edges, with the n edges that cross it (the others hold at
     // every sample of the block: not tested).
     auto partial_rows = [&](auto num_edges, const I8* e_first, const int32_t* step, int i, int x,
@@ -277,8 +285,14 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
           outside_bits |= (greatest < I8(0)).bits();
         }
       }
-      const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
-      unsigned partial = cols & ~inside & ~outside_bits;
+      float* const bound_at = bound_row0 + (by - by0) / 8 * kBoundBlocksPerRow;
+      const F8 bound = F8::loadu(bound_at);
+      const float dy_block = (static_cast<float>(by) + 0.5f) - y0;  // exact, as in z_of_row
+      const unsigned live = cols & ~(block_z.greatest(dx_cols, dy_block) < bound).bits();
+      const unsigned inside = live & ~(crossing[0] | crossing[1] | crossing[2]);
+      unsigned partial = live & ~inside & ~outside_bits;
+      if (!kDiscard && r0 == by && r1 == by + 8)
+        raised_bound(bound, block_z.least(dx_cols, dy_block), M8::from_bits(inside)).storeu(bound_at);
       // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
       const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
       const int i_row = (r0 - ty0) * kTileSize + (bx0 - tx0);
@@ -337,26 +351,70 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
     const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + edges.c[k] + 128 * a;
     (a > 0 ? left[num_left++] : right[num_right++]).start(n, 256 * b, 256 * (a > 0 ? a : -a));
   }
-  for (int y = y_first; y < y_last; ++y) {
-    int64_t xl = x_min, xr = x_max;
-    for (int k = 0; k < num_left; ++k) {
-      xl = std::max(xl, -left[k].q);
-      left[k].next_row();
+  // Rows go by 8x8 block rows of the tile for the hierarchical depth (depth_bound.h): lane c of a
+  // block row's bounds is the tile's block column c, dx of its first sample (exact, as dx_at).
+  const BlockDepthRange block_z(zx, zy, z0, t.zx, t.zy);
+  const F8 dx_cols = dx_at(tx0) - to_float(I8::step()) + to_float(I8::step() * I8(8));
+  const unsigned box_cols = ((2u << ((x_max - 1 - tx0) >> 3)) - 1) & ~((1u << ((x_min - tx0) >> 3)) - 1);
+  for (int by = y_first & ~7; by < y_last; by += 8) {
+    const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
+    float* const bound_at = &w.depth_bound[(by - ty0) / 8 * kBoundBlocksPerRow];
+    const F8 bound = F8::load(bound_at);
+    const float dy_block = (static_cast<float>(by) + 0.5f) - y0;  // exact, as in z_of_row
+    // Blocks (bits of tile block columns) no sample of which can pass.
+    const unsigned skip = (block_z.greatest(dx_cols, dy_block) < bound).bits();
+    // Samples [xl_max, xr_min) are covered on every row of the block row.
+    int64_t xl_max = x_min, xr_min = x_max;
+    if (num_left + num_right == 0) {
+      // The box part is inside the triangle: block by block, no span set-up.
+      for (unsigned live = box_cols & ~skip; live != 0; live &= live - 1) {
+        const int x = tx0 + 8 * __builtin_ctz(live);
+        const M8 in = andnot(M8::first(x_max - x), M8::first(x_min - x));
+        const F8 dx = dx_at(x);
+        F8 dy((static_cast<float>(r0) + 0.5f) - y0);  // exact, as in z_of_row
+        int i = (r0 - ty0) * kTileSize + (x - tx0);
+        if (all(in)) {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, fma(zx, dx, fma(zy, dy, z0)));
+        } else {
+          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+            write8_at(i, x, y, select(in, fma(zx, dx, fma(zy, dy, z0)), nan));
+        }
+      }
+    } else {
+      for (int y = r0; y < r1; ++y) {
+        int64_t xl = x_min, xr = x_max;
+        for (int k = 0; k < num_left; ++k) {
+          xl = std::max(xl, -left[k].q);
+          left[k].next_row();
+        }
+        for (int k = 0; k < num_right; ++k) {
+          xr = std::min(xr, right[k].q + 1);
+          right[k].next_row();
+        }
+        xl_max = std::max(xl_max, xl), xr_min = std::min(xr_min, xr);
+        if (xl >= xr) continue;
+        const F8 z_row = z_of_row(y);
+        // Blocks aligned to 8 samples: a masked first block, unmasked full blocks, a masked last
+        // one; those in `skip` are left out (the same bit for the 8 rows: a branch that predicts).
+        const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
+        int x = x_left & ~7;
+        F8 dx = dx_at(x);
+        if (!((skip >> ((x - tx0) >> 3)) & 1u))
+          write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
+        for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
+          if (!((skip >> ((x - tx0) >> 3)) & 1u))
+            write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
+        if (x < x_right && !((skip >> ((x - tx0) >> 3)) & 1u))
+          write8(x, y, dx, z_row, M8::first(x_right - x));
+      }
     }
-    for (int k = 0; k < num_right; ++k) {
-      xr = std::min(xr, right[k].q + 1);
-      right[k].next_row();
+    if (!kDiscard && r0 == by && r1 == by + 8 && xl_max < xr_min) {
+      // Whole blocks in [xl_max, xr_min), tile-relative.
+      const int c0 = static_cast<int>(xl_max - tx0 + 7) >> 3, c1 = static_cast<int>(xr_min - tx0) >> 3;
+      const unsigned covered = ((1u << c1) - 1) & ~((1u << c0) - 1);
+      raised_bound(bound, block_z.least(dx_cols, dy_block), M8::from_bits(covered)).store(bound_at);
     }
-    if (xl >= xr) continue;
-    const F8 z_row = z_of_row(y);
-    // Blocks aligned to 8 samples: a masked first block, unmasked full blocks, a masked last one.
-    const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
-    int x = x_left & ~7;
-    F8 dx = dx_at(x);
-    write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
-    for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
-      write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
-    if (x < x_right) write8(x, y, dx, z_row, M8::first(x_right - x));
   }
   return passed;
 }
@@ -373,6 +431,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     minus_inf.store(&w.depth[i]);
     I8(kNoTriangle).store(&w.slot[i]);
   }
+  for (int i = 0; i < kBoundBlocks + 8; i += 8) minus_inf.store(&w.depth_bound[i]);
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
 
   // The bin holds slots into the frame's triangle array: the reads are scattered, so each record
