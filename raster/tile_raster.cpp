@@ -7,8 +7,8 @@
 // (this is [ceil(xl - 1/2), ceil(xr - 1/2)) with the top-left rule). floor(N / D) is walked from
 // row to row as an exact quotient/remainder pair (N grows by 256b per row), so only the first row
 // of a triangle in a tile divides. N, D are int64 (|N| < 2^51).
-// Depth: reversed-Z float from the plane, test >=, early (before any shader runs); draws with
-// discard ask the shader per 8 samples that passed, before depth is written.
+// Depth test and write: visibility_writer.h. Small triangles: small_triangle_raster.h; medium ones
+// (8x8 blocks) and large ones (the span walk above) here.
 // Source: the span walk as in C. Hecker, "Perspective texture mapping", Game Developer 1995 (the
 // floor-divide stepper); edges and rule as in triangle_setup.h.
 #include <algorithm>
@@ -21,7 +21,8 @@
 #include "raster/block_raster.h"
 #include "raster/fixed_point.h"
 #include "raster/frame_state.h"
-#include "raster/interpolate.h"
+#include "raster/small_triangle_raster.h"
+#include "raster/visibility_writer.h"
 #include "shading/lanes.h"
 
 namespace specula::raster {
@@ -52,276 +53,137 @@ struct TileBounds {
   int x0, y0, x1, y1;  // samples [x0, x1) x [y0, y1)
 };
 
-// Draws one binned triangle into the tile's visibility buffer and returns its depth-test passes
-// per lane (a local count stays in a register; adding into the caller's, in memory, made each
-// block wait for the previous block's store). kDiscard: the draw's shader
-// discards (its call in the loop would make every vector value spill, so the common case is a
-// separate instance without it).
+// Draws medium triangle t (vertex box side <= kBlock8x8MaxExtent) into the tile's part `box` of
+// its sample box; returns its depth-test passes per lane.
 template <bool kDiscard>
-I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileBounds& tile,
-                   const ShaderCalls& shader, TileWorker::State& w) {
-  const int tx0 = tile.x0, ty0 = tile.y0, tx1 = tile.x1;
-  const int y_first = std::max<int>(t.y_begin, ty0), y_last = std::min<int>(t.y_end, tile.y1);
-  if (y_first >= y_last) return I8(0);
-  const int x_min = std::max<int>(t.x_begin, tx0), x_max = std::min<int>(t.x_end, tx1);
-  const I8 slot8(static_cast<int32_t>(t.slot));
-  I8 passed(0);
-  const F8 zx(t.zx), zy(t.zy), z0(t.z0);
-  const float x0 = static_cast<float>(t.x[0]) * (1.0f / kSubpixelOne);
-  const float y0 = static_cast<float>(t.y[0]) * (1.0f / kSubpixelOne);
-  // dx = x + k + 1/2 - x0 of the 8 lanes at x, in samples: exact in float (|dx| < 2^16 with 8
-  // fraction bits), so stepping it by 8 gives the same values as computing it per sample.
-  const F8 lane_dx = to_float(I8::step()) + F8(0.5f) - F8(x0);
-  auto dx_at = [&](int x) { return F8(static_cast<float>(x)) + lane_dx; };
-  auto z_of_row = [&](int y) {
-    const float dy = (static_cast<float>(y) + 0.5f) - y0;  // exact, as dx
-    return fma(zy, F8(dy), z0);
-  };
-  // Depth test and write of the 8 samples at tile index i = (y - ty0) * kTileSize + (x - tx0),
-  // x a multiple of 8: an aligned full-width read-modify-write (blocks never cross a 64-sample tile
-  // row). z holds NaN in the lanes to leave alone: NaN >= old is false, so the one compare is the
-  // coverage and the depth test, and the compiler takes it as the blend mask as it is (an AND of
-  // two masks made it re-derive the mask from its sign bits, one more instruction per block).
-  auto write8_at = [&](int i, int x, int y, F8 z) {
-    const F8 old = F8::load(&w.depth[i]);
-    M8 pass = z >= old;
-    // No early out unless a shader call can be saved: the pass mask is data dependent and a
-    // branch on it mispredicts more than the stores below cost.
-    if constexpr (kDiscard) {
-      if (none(pass)) return;
-      interpolate(frame.planes.data(), frame.desc.num_varyings, frame.desc.needs_derivatives,
-                  static_cast<float>(frame.desc.ssaa), slot8, I8(x) + I8::step(), I8(y), w.batch);
-      w.batch.mask = pass;
-      w.batch.draw = frame.draws[t.draw].draw_id;
-      pass = andnot(pass, shader.discard(shader.shader, w.batch));
-      if (none(pass)) return;
-    }
-    passed -= to_i8(pass);  // -1 in passing lanes
-    select(pass, z, old).store(&w.depth[i]);
-    select(pass, slot8, I8::load(&w.slot[i])).store(&w.slot[i]);
-  };
-  // z with NaN where `outside` has its sign bit set (all ones is a NaN).
-  auto nan_where_negative = [](F8 z, I8 outside) { return as_float(as_int(z) | (outside >> 31)); };
+[[gnu::noinline]] I8 draw_block8x8_triangle(const Frame::State& frame, const RasterTriangle& t,
+                          const TriangleInTile& box, const ShaderCalls& shader,
+                          TileWorker::State& w) {
+  VisibilityWriter<kDiscard> out(frame, t, shader, w, box);
+  const int tx0 = box.tx0, ty0 = box.ty0;
+  const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
+  const F8 zx = out.zx, zy = out.zy, z0 = out.z0;
+  const float y0 = out.y0;
   const F8 nan(std::numeric_limits<float>::quiet_NaN());
-  auto write8 = [&](int x, int y, F8 dx, F8 z_row, M8 in) {
-    write8_at((y - ty0) * kTileSize + (x - tx0), x, y, select(in, fma(zx, dx, z_row), nan));
+  // Medium triangle: 8x8 blocks aligned to 8 samples over the tile's part of the box, int32 edge
+  // functions (block_raster.h). Lane c of the classification holds block column
+  // min(c, num_cols - 1) of the current block row.
+  const int bx0 = x_min & ~7, by0 = y_first & ~7;
+  const int num_cols = (x_max - bx0 + 7) / 8;  // 1..8: a tile is 8 blocks wide
+  const unsigned cols = (1u << num_cols) - 1;
+  const I8 col = min(I8::step(), I8(num_cols - 1));
+  const int32_t X = 256 * bx0 + 128, Y = 256 * by0 + 128;  // 24.8 centre of sample (bx0, by0)
+  // Per edge: E at (bx0, by) for the block row by; its steps per block column and per sample
+  // row; E at each column's first centre (lanes); the x offset (0 or 7 samples) of the column's
+  // corner of least E and of greatest E; E per lane of a row.
+  int32_t e_block[3], e_step_x[3], e_step_y[3], least_x[3], greatest_x[3];
+  I8 e_col[3], e_lane[3], e_least_8[3], e_greatest_8[3];
+  for (int k = 0; k < 3; ++k) {
+    const EdgeFromVertex edge = edge_from_vertex(t, k);
+    assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
+    e_block[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
+    e_step_x[k] = 8 * 256 * edge.a;
+    e_step_y[k] = 256 * edge.b;
+    least_x[k] = std::min(7 * 256 * edge.a, 0);
+    greatest_x[k] = std::max(7 * 256 * edge.a, 0);
+    e_col[k] = I8(e_block[k]) + col * I8(e_step_x[k]);
+    e_lane[k] = I8::step() * I8(256 * edge.a);
+    // The offsets of the corners of least and greatest E of a whole 8x8 block.
+    e_least_8[k] = I8(least_x[k] + std::min(7 * e_step_y[k], 0));
+    e_greatest_8[k] = I8(greatest_x[k] + std::max(7 * e_step_y[k], 0));
+  }
+  // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
+  // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
+  // (|256 b| <= 2^23) and does not overflow.
+  const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
+  // The rows of a block that crosses edges, with the n edges that cross it (the others hold at
+  // every sample of the block: not tested).
+  auto partial_rows = [&](auto num_edges, const I8* e_first, const int32_t* step, int i, int x,
+                          int r0, int r1, F8 dx, F8 dy) {
+    constexpr int n = num_edges;
+    I8 e[n], e_step[n];
+    for (int k = 0; k < n; ++k) e[k] = e_first[k], e_step[k] = I8(step[k]);
+    for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
+      I8 outside = e[0];
+      for (int k = 1; k < n; ++k) outside = outside | e[k];
+      out.write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), outside));
+      for (int k = 0; k < n; ++k) e[k] += e_step[k];
+    }
   };
-
-  const int32_t extent = vertex_box_extent(t);
-  if (extent <= kBlockMaxExtent) {
-    // Small triangle: edge functions in int32 lanes over 8x1 blocks aligned to 8 samples.
-    const int x_first = x_min & ~7;
-    // Per edge: a, b and E at the first sample (x_first, y_first).
-    int32_t edge_a[3], edge_b[3], edge_e[3];
-    const int32_t X = 256 * x_first + 128, Y = 256 * y_first + 128;  // 24.8 sample centre
-    for (int k = 0; k < 3; ++k) {
-      // int32 is exact here (block_raster.h: |E| < 2^30 at every sample the path evaluates; the
-      // cut lanes set to -2^30 below are the one exception, with their own range argument).
-      const EdgeFromVertex edge = edge_from_vertex(t, k);
-      assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlockEdgeBound);
-      edge_a[k] = edge.a, edge_b[k] = edge.b;
-      edge_e[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
-    }
-    const F8 dx_first = dx_at(x_first);
-    // The number of blocks per row is a template constant for the common small counts: a loop
-    // exit that changes from triangle to triangle mispredicts.
-    const int num_blocks = (x_max - x_first + 7) / 8;
-    if (num_blocks <= 3) {
-      // Each block keeps its own E vectors, stepped row by row. Lanes at or beyond x_max can be
-      // inside the triangle only where the tile (or the grid) cuts it off: they start at E = -2^30
-      // on one edge, which stays negative and in range over the at most 65 row steps of
-      // |256 b| <= 2^22. A horizontal edge (a = 0) holds on every row of [y_first, y_last) (setup
-      // decided those rows) and is not tested; a triangle has at most one.
-      int edge_index[3], num_edges = 0;
+  for (int by = by0; by < y_last; by += 8) {
+    // The block row's rows [r0, r1) (fewer than 8 only where the box or the tile starts or ends)
+    // decide its classification: E at each column's corners of least and greatest E.
+    const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
+    unsigned crossing[3], outside_bits = 0;
+    if (r0 == by && r1 == by + 8) {
       for (int k = 0; k < 3; ++k) {
-        edge_index[num_edges] = k;
-        num_edges += edge_a[k] != 0;
+        crossing[k] = ((e_col[k] + e_least_8[k]) < I8(0)).bits();
+        outside_bits |= ((e_col[k] + e_greatest_8[k]) < I8(0)).bits();
       }
-      const M8 last_in = M8::first(x_max - (x_first + 8 * (num_blocks - 1)));
-      const F8 dy_first((static_cast<float>(y_first) + 0.5f) - y0);  // exact, as in z_of_row
-      auto rows = [&](auto fixed_edges, auto fixed_blocks) {
-        constexpr int n = fixed_edges, blocks = fixed_blocks;
-        I8 e[blocks][n], e_step[n];
-        F8 dx[blocks];
-        for (int k = 0; k < n; ++k) {
-          const int j = edge_index[k];
-          e_step[k] = I8(256 * edge_b[j]);
-          const I8 e_lanes = I8(edge_e[j]) + I8::step() * I8(256 * edge_a[j]);
-          for (int b = 0; b < blocks; ++b) e[b][k] = e_lanes + I8(8 * 256 * b * edge_a[j]);
-        }
-        e[blocks - 1][0] = select(last_in, e[blocks - 1][0], I8(-(1 << 30)));
-        for (int b = 0; b < blocks; ++b) dx[b] = dx_first + F8(8.0f * b);  // exact, as stepping by 8
-        F8 dy = dy_first;
-        int i = (y_first - ty0) * kTileSize + (x_first - tx0);
-        for (int y = y_first; y < y_last; ++y, i += kTileSize, dy += F8(1.0f)) {
-          const F8 z_row = fma(zy, dy, z0);
-          for (int b = 0; b < blocks; ++b) {
-            // Covered: every E >= 0 (sign bits clear).
-            I8 outside = e[b][0];
-            for (int k = 1; k < n; ++k) outside = outside | e[b][k];
-            write8_at(i + 8 * b, x_first + 8 * b, y, nan_where_negative(fma(zx, dx[b], z_row), outside));
-            for (int k = 0; k < n; ++k) e[b][k] += e_step[k];
-          }
-        }
-      };
-      auto by_count = [&](auto fixed_edges) {
-        switch (num_blocks) {
-          case 1: return rows(fixed_edges, std::integral_constant<int, 1>{});
-          case 2: return rows(fixed_edges, std::integral_constant<int, 2>{});
-          default: return rows(fixed_edges, std::integral_constant<int, 3>{});
-        }
-      };
-      if (num_edges == 2)
-        by_count(std::integral_constant<int, 2>{});
-      else
-        by_count(std::integral_constant<int, 3>{});
-      return passed;
-    }
-    // Wider boxes (4 to 9 blocks): lanes at or beyond x_max are cut by a fourth function in the
-    // sign test, x_max - 1 - x, where the tile cuts the triangle; without a cut the loop has no
-    // mask.
-    I8 e_row[3], e_step_x[3], e_step_y[3];
-    for (int k = 0; k < 3; ++k) {
-      e_row[k] = I8(edge_e[k]) + I8::step() * I8(256 * edge_a[k]);
-      e_step_x[k] = I8(8 * 256 * edge_a[k]);
-      e_step_y[k] = I8(256 * edge_b[k]);
-    }
-    auto rows = [&](auto cut_right) {
-      const I8 cut_row = I8(x_max - 1 - x_first) - I8::step();
-      for (int y = y_first; y < y_last; ++y) {
-        I8 e0 = e_row[0], e1 = e_row[1], e2 = e_row[2], cut = cut_row;
-        const F8 z_row = z_of_row(y);
-        F8 dx = dx_first;
-        for (int b = 0; b < num_blocks; ++b) {
-          // Covered: every E >= 0 and left of the cut (sign bits clear).
-          I8 outside = e0 | e1 | e2;
-          if constexpr (cut_right) outside = outside | cut, cut -= I8(8);
-          const int x = x_first + 8 * b;
-          write8_at((y - ty0) * kTileSize + (x - tx0), x, y, nan_where_negative(fma(zx, dx, z_row), outside));
-          e0 += e_step_x[0], e1 += e_step_x[1], e2 += e_step_x[2];
-          dx += F8(8.0f);
-        }
-        for (int k = 0; k < 3; ++k) e_row[k] += e_step_y[k];
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
+        const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
+        const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
+        const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
+        crossing[k] = (least < I8(0)).bits();
+        outside_bits |= (greatest < I8(0)).bits();
       }
-    };
-    if (x_max == tx1)
-      rows(std::true_type{});
-    else
-      rows(std::false_type{});
-    return passed;
-  }
-
-  if (extent <= kBlock8x8MaxExtent) {
-    // Medium triangle: 8x8 blocks aligned to 8 samples over the tile's part of the box, int32 edge
-    // functions (block_raster.h). Lane c of the classification holds block column
-    // min(c, num_cols - 1) of the current block row.
-    const int bx0 = x_min & ~7, by0 = y_first & ~7;
-    const int num_cols = (x_max - bx0 + 7) / 8;  // 1..8: a tile is 8 blocks wide
-    const unsigned cols = (1u << num_cols) - 1;
-    const I8 col = min(I8::step(), I8(num_cols - 1));
-    const int32_t X = 256 * bx0 + 128, Y = 256 * by0 + 128;  // 24.8 centre of sample (bx0, by0)
-    // Per edge: E at (bx0, by) for the block row by; its steps per block column and per sample
-    // row; E at each column's first centre (lanes); the x offset (0 or 7 samples) of the column's
-    // corner of least E and of greatest E; E per lane of a row.
-    int32_t e_block[3], e_step_x[3], e_step_y[3], least_x[3], greatest_x[3];
-    I8 e_col[3], e_lane[3], e_least_8[3], e_greatest_8[3];
-    for (int k = 0; k < 3; ++k) {
-      const EdgeFromVertex edge = edge_from_vertex(t, k);
-      assert(std::abs(int64_t{edge.a} * (X - edge.xi) + int64_t{edge.b} * (Y - edge.yi)) < kBlock8x8EdgeBound);
-      e_block[k] = edge.a * (X - edge.xi) + edge.b * (Y - edge.yi) - edge.bias;
-      e_step_x[k] = 8 * 256 * edge.a;
-      e_step_y[k] = 256 * edge.b;
-      least_x[k] = std::min(7 * 256 * edge.a, 0);
-      greatest_x[k] = std::max(7 * 256 * edge.a, 0);
-      e_col[k] = I8(e_block[k]) + col * I8(e_step_x[k]);
-      e_lane[k] = I8::step() * I8(256 * edge.a);
-      // The offsets of the corners of least and greatest E of a whole 8x8 block.
-      e_least_8[k] = I8(least_x[k] + std::min(7 * e_step_y[k], 0));
-      e_greatest_8[k] = I8(greatest_x[k] + std::max(7 * e_step_y[k], 0));
     }
-    // Lanes of the last column at or beyond x_max are inside the triangle only where the tile (or
-    // the grid) cuts it: they get E = -2^30 on one edge, which stays negative over 8 row steps
-    // (|256 b| <= 2^23) and does not overflow.
-    const M8 last_in = M8::first(x_max - (bx0 + 8 * (num_cols - 1)));
-    // The rows of a block that crosses edges, with the n edges that cross it (the others hold at
-    // every sample of the block: not tested).
-    auto partial_rows = [&](auto num_edges, const I8* e_first, const int32_t* step, int i, int x,
-                            int r0, int r1, F8 dx, F8 dy) {
-      constexpr int n = num_edges;
-      I8 e[n], e_step[n];
-      for (int k = 0; k < n; ++k) e[k] = e_first[k], e_step[k] = I8(step[k]);
-      for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f)) {
-        I8 outside = e[0];
-        for (int k = 1; k < n; ++k) outside = outside | e[k];
-        write8_at(i, x, y, nan_where_negative(fma(zx, dx, fma(zy, dy, z0)), outside));
-        for (int k = 0; k < n; ++k) e[k] += e_step[k];
-      }
-    };
-    for (int by = by0; by < y_last; by += 8) {
-      // The block row's rows [r0, r1) (fewer than 8 only where the box or the tile starts or ends)
-      // decide its classification: E at each column's corners of least and greatest E.
-      const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
-      unsigned crossing[3], outside_bits = 0;
-      if (r0 == by && r1 == by + 8) {
-        for (int k = 0; k < 3; ++k) {
-          crossing[k] = ((e_col[k] + e_least_8[k]) < I8(0)).bits();
-          outside_bits |= ((e_col[k] + e_greatest_8[k]) < I8(0)).bits();
-        }
+    const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
+    unsigned partial = cols & ~inside & ~outside_bits;
+    // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
+    const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
+    const int i_row = (r0 - ty0) * kTileSize + (bx0 - tx0);
+    for (unsigned full = inside; full != 0; full &= full - 1) {
+      const int c = __builtin_ctz(full), x = bx0 + 8 * c;
+      const F8 dx = out.dx_at(x);
+      F8 dy = dy_first;
+      int i = i_row + 8 * c;
+      if (c == num_cols - 1) {
+        for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+          out.write8_at(i, x, y, select(last_in, fma(zx, dx, fma(zy, dy, z0)), nan));
       } else {
-        for (int k = 0; k < 3; ++k) {
-          const int32_t dy_last = (r1 - 1 - r0) * e_step_y[k];
-          const I8 e_r0 = e_col[k] + I8((r0 - by) * e_step_y[k]);
-          const I8 least = e_r0 + I8(least_x[k] + std::min(dy_last, 0));
-          const I8 greatest = e_r0 + I8(greatest_x[k] + std::max(dy_last, 0));
-          crossing[k] = (least < I8(0)).bits();
-          outside_bits |= (greatest < I8(0)).bits();
-        }
-      }
-      const unsigned inside = cols & ~(crossing[0] | crossing[1] | crossing[2]);
-      unsigned partial = cols & ~inside & ~outside_bits;
-      // dy of row r0 (exact, as in z_of_row; stepping it by 1 keeps it exact).
-      const F8 dy_first((static_cast<float>(r0) + 0.5f) - y0);
-      const int i_row = (r0 - ty0) * kTileSize + (bx0 - tx0);
-      for (unsigned full = inside; full != 0; full &= full - 1) {
-        const int c = __builtin_ctz(full), x = bx0 + 8 * c;
-        const F8 dx = dx_at(x);
-        F8 dy = dy_first;
-        int i = i_row + 8 * c;
-        if (c == num_cols - 1) {
-          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
-            write8_at(i, x, y, select(last_in, fma(zx, dx, fma(zy, dy, z0)), nan));
-        } else {
-          for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
-            write8_at(i, x, y, fma(zx, dx, fma(zy, dy, z0)));
-        }
-      }
-      for (; partial != 0; partial &= partial - 1) {
-        const int c = __builtin_ctz(partial), x = bx0 + 8 * c;
-        I8 e[3];
-        int32_t step[3];
-        int n = 0;
-        for (int k = 0; k < 3; ++k) {
-          if (!((crossing[k] >> c) & 1u)) continue;
-          e[n] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
-          step[n++] = e_step_y[k];
-        }
-        if (c == num_cols - 1) e[0] = select(last_in, e[0], I8(-(1 << 30)));
-        const int i = i_row + 8 * c;
-        const F8 dx = dx_at(x);
-        switch (n) {
-          case 1: partial_rows(std::integral_constant<int, 1>{}, e, step, i, x, r0, r1, dx, dy_first); break;
-          case 2: partial_rows(std::integral_constant<int, 2>{}, e, step, i, x, r0, r1, dx, dy_first); break;
-          default: partial_rows(std::integral_constant<int, 3>{}, e, step, i, x, r0, r1, dx, dy_first); break;
-        }
-      }
-      for (int k = 0; k < 3; ++k) {
-        e_block[k] += 8 * e_step_y[k];
-        e_col[k] += I8(8 * e_step_y[k]);
+        for (int y = r0; y < r1; ++y, i += kTileSize, dy += F8(1.0f))
+          out.write8_at(i, x, y, fma(zx, dx, fma(zy, dy, z0)));
       }
     }
-    return passed;
+    for (; partial != 0; partial &= partial - 1) {
+      const int c = __builtin_ctz(partial), x = bx0 + 8 * c;
+      I8 e[3];
+      int32_t step[3];
+      int n = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (!((crossing[k] >> c) & 1u)) continue;
+        e[n] = I8(e_block[k] + c * e_step_x[k] + (r0 - by) * e_step_y[k]) + e_lane[k];
+        step[n++] = e_step_y[k];
+      }
+      if (c == num_cols - 1) e[0] = select(last_in, e[0], I8(-(1 << 30)));
+      const int i = i_row + 8 * c;
+      const F8 dx = out.dx_at(x);
+      switch (n) {
+        case 1: partial_rows(std::integral_constant<int, 1>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+        case 2: partial_rows(std::integral_constant<int, 2>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+        default: partial_rows(std::integral_constant<int, 3>{}, e, step, i, x, r0, r1, dx, dy_first); break;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      e_block[k] += 8 * e_step_y[k];
+      e_col[k] += I8(8 * e_step_y[k]);
+    }
   }
+  return out.passed;
+}
 
+// Draws large triangle t by the span walk into the tile's part `box` of its sample box; returns
+// its depth-test passes per lane.
+template <bool kDiscard>
+[[gnu::noinline]] I8 draw_span_triangle(const Frame::State& frame, const RasterTriangle& t, const TriangleInTile& box,
+                      const ShaderCalls& shader, TileWorker::State& w) {
+  VisibilityWriter<kDiscard> out(frame, t, shader, w, box);
+  const int tx0 = box.tx0, ty0 = box.ty0;
+  const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
+  const F8 zx = out.zx;
   // Each edge that crosses the tile's part of the box bounds the row from the left (a > 0:
   // x >= -q) or from the right (a < 0: x < q + 1); edges with every sample of that part on their
   // inner side bound nothing (horizontal ones among them: setup decided their rows) and are not
@@ -331,7 +193,7 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
   int num_left = 0, num_right = 0;
   for (int k = 0; k < 3; ++k) {
     const EdgeRange range = edge_range(edges, k, x_min, x_max, y_first, y_last);
-    if (range.max < 0) return passed;  // the tile's part of the box is outside this edge
+    if (range.max < 0) return out.passed;  // the tile's part of the box is outside this edge
     if (range.min >= 0 || edges.a[k] == 0) continue;  // a == 0: its rows are y_first..y_last
     const int64_t a = edges.a[k], b = edges.b[k];
     const int64_t n = b * (256 * static_cast<int64_t>(y_first) + 128) + edges.c[k] + 128 * a;
@@ -348,17 +210,33 @@ I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileB
       right[k].next_row();
     }
     if (xl >= xr) continue;
-    const F8 z_row = z_of_row(y);
+    const F8 z_row = out.z_of_row(y);
     // Blocks aligned to 8 samples: a masked first block, unmasked full blocks, a masked last one.
     const int x_left = static_cast<int>(xl), x_right = static_cast<int>(xr);
     int x = x_left & ~7;
-    F8 dx = dx_at(x);
-    write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
+    F8 dx = out.dx_at(x);
+    out.write8(x, y, dx, z_row, andnot(M8::first(x_right - x), M8::first(x_left - x)));
     for (x += 8, dx += F8(8.0f); x + 8 <= x_right; x += 8, dx += F8(8.0f))
-      write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
-    if (x < x_right) write8(x, y, dx, z_row, M8::first(x_right - x));
+      out.write8_at((y - ty0) * kTileSize + (x - tx0), x, y, fma(zx, dx, z_row));
+    if (x < x_right) out.write8(x, y, dx, z_row, M8::first(x_right - x));
   }
-  return passed;
+  return out.passed;
+}
+
+// Draws one binned triangle into the tile's visibility buffer by the path for its size and returns
+// its depth-test passes per lane. Each path is its own function, so that each one's values get
+// the registers (one function holding all three spilled much of the small path's set-up).
+template <bool kDiscard>
+I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileBounds& tile,
+                 const ShaderCalls& shader, TileWorker::State& w) {
+  const int y_first = std::max<int>(t.y_begin, tile.y0), y_last = std::min<int>(t.y_end, tile.y1);
+  if (y_first >= y_last) return I8(0);
+  const TriangleInTile box{tile.x0, tile.y0, tile.x1, std::max<int>(t.x_begin, tile.x0),
+                           std::min<int>(t.x_end, tile.x1), y_first, y_last};
+  const int32_t extent = vertex_box_extent(t);
+  if (extent <= kBlockMaxExtent) return draw_small_triangle<kDiscard>(frame, t, box, shader, w);
+  if (extent <= kBlock8x8MaxExtent) return draw_block8x8_triangle<kDiscard>(frame, t, box, shader, w);
+  return draw_span_triangle<kDiscard>(frame, t, box, shader, w);
 }
 
 }  // namespace
