@@ -12,6 +12,7 @@
 //   stability_summary.csv   per method: where on the stability grid the error exceeds 1/255
 //   measurements.txt        the tables the measurements print
 //   *.png                   the charts and the stability heatmaps
+//   specula-files.txt       what this run wrote (staging_folder.h: a rerun removes stale files)
 // Nothing is half-written: files are made in a staging folder inside DIR and moved in at the end.
 #include <fcntl.h>
 #include <unistd.h>

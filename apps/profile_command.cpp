@@ -9,6 +9,7 @@
 //   frame_time_vs_n.png     frame time against n, one line per method
 //   frame_time_vs_error.png frame time against the max 8-bit difference, one point per (method, n)
 //   worst_error.png         |method - exact| x gain for the (method, n) with the largest error
+//   specula-files.txt       what this run wrote (staging_folder.h: a rerun removes stale files)
 // Nothing is half-written: files are made in a staging folder inside DIR and moved in at the end.
 #include <unistd.h>
 

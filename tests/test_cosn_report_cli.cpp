@@ -175,5 +175,32 @@ TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
     EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
+// A second report into the same folder removes the files of the first that it does not write
+// again (here the Pareto chart of an exponent no longer asked for), and nothing else.
+TEST_F(CosnReportCli, RerunRemovesOnlyTheStaleFilesOfThePreviousReport) {
+  const fs::path out = dir / "report";
+  const std::string rest = " --methods schlick --min-time 0.001 --out " + q(out);
+  const CommandResult first = report("--n 8,1000" + rest);
+  if (first.exit_code == 2 && first.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << first.output;
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(fs::is_regular_file(out / "pareto_n1000.png"));
+  std::ofstream(out / "my-notes.txt") << "the user's";
+
+  const CommandResult second = report("--n 8" + rest);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_FALSE(fs::exists(out / "pareto_n1000.png"));
+  EXPECT_TRUE(fs::is_regular_file(out / "pareto_n8.png"));
+  EXPECT_TRUE(fs::is_regular_file(out / "report.html"));
+  EXPECT_EQ(read_file(out / "my-notes.txt"), "the user's");
+  // The manifest lists exactly what the second run wrote.
+  std::set<std::string> listed, present;
+  std::ifstream manifest(out / "specula-files.txt");
+  for (std::string line; std::getline(manifest, line);) listed.insert(line);
+  for (const auto& e : fs::directory_iterator(out)) present.insert(e.path().filename().string());
+  present.erase("my-notes.txt");
+  EXPECT_EQ(listed, present);
+}
+
 }  // namespace
 }  // namespace specula::test
