@@ -118,7 +118,19 @@ template <bool kDiscard>
       for (int k = 0; k < n; ++k) e[k] += e_step[k];
     }
   };
-  for (int by = by0; by < y_last; by += 8) {
+  auto next_block_row = [&] {
+    for (int k = 0; k < 3; ++k) {
+      e_block[k] += 8 * e_step_y[k];
+      e_col[k] += I8(8 * e_step_y[k]);
+    }
+  };
+  for (int by = by0; by < y_last; by += 8, next_block_row()) {
+    // Blocks of the row the hierarchical depth lets pass; none: no edge is looked at.
+    float* const bound_at = bound_row0 + (by - by0) / 8 * kBoundBlocksPerRow;
+    const F8 bound = F8::loadu(bound_at);
+    const float dy_block = out.dy_of_row(by);
+    const unsigned live = cols & ~(block_z.greatest(dx_cols, dy_block) < bound).bits();
+    if (live == 0) continue;
     // The block row's rows [r0, r1) (fewer than 8 only where the box or the tile starts or ends)
     // decide its classification: E at each column's corners of least and greatest E.
     const int r0 = std::max(by, y_first), r1 = std::min(by + 8, y_last);
@@ -138,10 +150,6 @@ template <bool kDiscard>
         outside_bits |= (greatest < I8(0)).bits();
       }
     }
-    float* const bound_at = bound_row0 + (by - by0) / 8 * kBoundBlocksPerRow;
-    const F8 bound = F8::loadu(bound_at);
-    const float dy_block = out.dy_of_row(by);
-    const unsigned live = cols & ~(block_z.greatest(dx_cols, dy_block) < bound).bits();
     const unsigned inside = live & ~(crossing[0] | crossing[1] | crossing[2]);
     unsigned partial = live & ~inside & ~outside_bits;
     if (!kDiscard && r0 == by && r1 == by + 8)
@@ -181,10 +189,6 @@ template <bool kDiscard>
         default: partial_rows(std::integral_constant<int, 3>{}, e, step, i, x, r0, r1, dx, dy_first); break;
       }
     }
-    for (int k = 0; k < 3; ++k) {
-      e_block[k] += 8 * e_step_y[k];
-      e_col[k] += I8(8 * e_step_y[k]);
-    }
   }
   return out.passed;
 }
@@ -199,6 +203,10 @@ template <bool kDiscard>
   const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
   const F8 zx = out.zx, zy = out.zy, z0 = out.z0;
   const F8 nan(std::numeric_limits<float>::quiet_NaN());
+  // Hidden behind the hierarchical depth over the whole box part: no edge set-up (divisions).
+  if (hidden_behind_bounds(w.depth_bound, greatest_z(t, x_min, x_max, y_first, y_last), x_min - tx0,
+                           x_max - tx0, y_first - ty0, y_last - ty0))
+    return out.passed;
   // Each edge that crosses the tile's part of the box bounds the row from the left (a > 0:
   // x >= -q) or from the right (a < 0: x < q + 1); edges with every sample of that part on their
   // inner side bound nothing (horizontal ones among them: setup decided their rows) and are not

@@ -413,5 +413,59 @@ TEST(RasterCoverage, VisibilityPathCoversOracleUnion) {
   EXPECT_EQ(frame.stats().samples_shaded, static_cast<uint64_t>(n));  // each visible sample once
 }
 
+
+// (draw_id + 1, depth, 1) as linear colour: an RGBA32F target at ssaa 1 holds both exactly.
+struct DrawAndDepthShader {
+  void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
+    rgb[0] = to_float(I8(static_cast<int32_t>(b.draw + 1)));
+    rgb[1] = b.depth;
+    rgb[2] = F8(1.0f);
+  }
+};
+
+// The visible samples of `draws` (depth tested, submission order), RGBA32F, alpha 0 where empty.
+std::vector<float> render_visible(const std::vector<DrawInput>& draws) {
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH;
+  raster::Frame frame(desc);
+  for (const DrawInput& d : draws) frame.add_draw(d);
+  frame.prepare();
+  std::vector<float> image(kW * kH * 4, 0.0f);
+  frame.render(DrawAndDepthShader{}, {raster::Target::Format::rgba32f_linear, image.data(), kW * 16});
+  return image;
+}
+
+// With the depth test, the raster pass skips 8x8 blocks and whole triangles behind its
+// hierarchical depth (raster/depth_bound.h): that must not change what a sample shows. Oracle:
+// each triangle drawn alone (nothing in front: nothing skipped) gives its samples and their exact
+// float depths; a sample of all of them drawn together must show the greatest of those depths
+// and, among the triangles at it, the last drawn (the test is >=). The hard cases of
+// random_triangle (clipped, perspective, huge, slivers) at random depths.
+TEST(RasterCoverage, VisibilityOfOverlappingTrianglesIsTheCompositeOfEachDrawnAlone) {
+  std::mt19937 rng(31337);
+  const Batch b = make_batch(rng, 0, 600);
+  std::vector<float> best_depth(kW * kH, -INFINITY), best_draw(kW * kH, 0.0f);
+  int hidden = 0;
+  for (const DrawInput& d : b.draws) {
+    const std::vector<float> alone = render_visible({d});
+    for (int p = 0; p < kW * kH; ++p) {
+      if (alone[4 * p + 3] == 0.0f) continue;
+      if (alone[4 * p + 1] >= best_depth[p]) {
+        best_depth[p] = alone[4 * p + 1], best_draw[p] = alone[4 * p];
+      } else {
+        ++hidden;
+      }
+    }
+  }
+  const std::vector<float> all = render_visible(b.draws);
+  for (int p = 0; p < kW * kH; ++p) {
+    ASSERT_EQ(all[4 * p + 3], best_draw[p] != 0.0f ? 1.0f : 0.0f) << "sample " << p % kW << "," << p / kW;
+    if (best_draw[p] == 0.0f) continue;
+    ASSERT_EQ(all[4 * p], best_draw[p]) << "sample " << p % kW << "," << p / kW;
+    ASSERT_EQ(all[4 * p + 1], best_depth[p]) << "sample " << p % kW << "," << p / kW;
+  }
+  EXPECT_GT(hidden, 100000);  // triangles really are behind others
+}
+
 }  // namespace
 }  // namespace specula::test
