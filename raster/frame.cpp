@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -114,6 +115,12 @@ const FrameStats& Frame::stats() const { return state_->stats; }
 void Frame::merge_stats(const FrameStats& worker_stats) { state_->stats += worker_stats; }
 
 void Frame::add_draw(const DrawInput& draw) {
+  // Vertex indices live in int32 lanes (setup gathers them as int32; see DrawSetup::run).
+  constexpr std::size_t kMaxVertices = std::numeric_limits<int32_t>::max();
+  if (draw.positions.size() > kMaxVertices)
+    throw std::invalid_argument("raster frame: draw " + std::to_string(draw.draw_id) + " has " +
+                                std::to_string(draw.positions.size()) + " vertices, at most " +
+                                std::to_string(kMaxVertices));
   const std::size_t nv = static_cast<std::size_t>(state_->desc.num_varyings);
   if (draw.varyings.size() < nv * draw.positions.size())
     throw std::invalid_argument("raster frame: draw " + std::to_string(draw.draw_id) + " has " +

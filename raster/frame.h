@@ -143,7 +143,8 @@ ShaderCalls shader_calls(const Shader& shader) {
 }
 
 // One frame: describe it, add draws, prepare() (stage 1), then render its tiles (stages 2-4).
-// Errors (bad sizes, ssaa, num_varyings, varyings array too short) throw std::invalid_argument
+// Errors (bad sizes, ssaa, num_varyings, a draw of more than 2^31 - 1 vertices, varyings array
+// too short) throw std::invalid_argument
 // with a message naming the value; nothing is drawn then.
 class Frame {
  public:

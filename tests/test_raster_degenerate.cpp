@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include <sys/mman.h>
+
 #include "raster/frame.h"
 #include "tests/raster_test_helpers.h"
 #include "tests/support/oracle_rasterizer.h"
@@ -148,6 +150,31 @@ TEST(RasterDegenerate, BadFrameDescriptionsAreRejectedWithTheValue) {
   EXPECT_NE(message(d).find("ssaa must be 1, 2 or 4, not 3"), std::string::npos);
   d.ssaa = 1, d.num_varyings = 17;
   EXPECT_NE(message(d).find("17"), std::string::npos);
+}
+
+// Setup indexes vertices in int32 lanes: a draw of 2^31 vertices is refused with its size, not
+// drawn with wrapped indices. The positions are a 32 GiB reservation that is never read
+// (PROT_NONE: any read would fault), so the check must come before anything touches them.
+TEST(RasterDegenerate, DrawOfMoreVerticesThanInt32IndicesIsRejectedUnread) {
+  const std::size_t count = std::size_t{1} << 31;
+  const std::size_t bytes = count * sizeof(glm::vec4);
+  void* reserved = mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (reserved == MAP_FAILED) GTEST_SKIP() << "cannot reserve " << bytes << " bytes of address space";
+  FrameDesc d;
+  d.width = 64, d.height = 64;
+  raster::Frame frame(d);
+  raster::DrawInput draw;
+  draw.positions = std::span<const glm::vec4>(static_cast<const glm::vec4*>(reserved), count);
+  draw.draw_id = 7;
+  std::string message;
+  try {
+    frame.add_draw(draw);
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  munmap(reserved, bytes);
+  EXPECT_NE(message.find("draw 7 has 2147483648 vertices, at most 2147483647"), std::string::npos)
+      << message;
 }
 
 }  // namespace
