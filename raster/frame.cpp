@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -128,8 +129,8 @@ namespace {
 class DrawSetup {
  public:
   DrawSetup(Frame::State& s, const DrawInput& draw, const ClipVolume& volume, std::size_t& used)
-      : s_(s), draw_(draw), volume_(volume), used_(used), nv_(s.desc.num_varyings),
-        stride_(plane_stride(nv_)),
+      : s_(s), draw_(draw), volume_(volume), used_(used),
+        entries_(s.scratch.bin_entries.size()), nv_(s.desc.num_varyings), stride_(plane_stride(nv_)),
         setup_{s.viewport, draw.cull, draw.front_ccw, static_cast<uint32_t>(s.draws.size() - 1),
                draw.needs_discard} {}
 
@@ -137,6 +138,7 @@ class DrawSetup {
     PrepareScratch& scratch = s_.scratch;
     const std::size_t num_vertices = draw_.positions.size();
     const std::size_t num_triangles = draw_.indices.size() / 3;
+    entry_room(num_triangles + 16);  // about one entry per small triangle; grown when needed
     // Vertices: outcode, and the snapped position of those inside every plane.
     scratch.screen.resize(num_vertices);
     scratch.outcode.resize(num_vertices);
@@ -183,6 +185,7 @@ class DrawSetup {
       }
       emit(screen, i0, i1, i2, M8::from_bits(inside_bits));
     }
+    scratch.bin_entries.resize(entries_);
   }
 
  private:
@@ -199,7 +202,7 @@ class DrawSetup {
     s_.stats.triangles_culled += candidates - kept;
     s_.stats.triangles_rasterized += kept;
     std::fill_n(&s_.slot_draw[used_], kept, setup_.draw);
-    for (int r = 0; r < kept; ++r) bin(out[r]);
+    bin_batch(out, kept);
     used_ += kept;
   }
 
@@ -240,8 +243,72 @@ class DrawSetup {
          M8::first(n - 2));
   }
 
-  // The bins of the tiles the triangle may cover a sample of.
-  void bin(const RasterTriangle& t) {
+  // Room for n more bin entries after the entries_ written; returns where the next one goes.
+  uint64_t* entry_room(std::size_t n) {
+    UninitializedVector<uint64_t>& entries = s_.scratch.bin_entries;
+    if (entries_ + n > entries.size()) [[unlikely]] grow_entries(n);
+    return entries.data() + entries_;
+  }
+  [[gnu::noinline]] void grow_entries(std::size_t n) {
+    UninitializedVector<uint64_t>& entries = s_.scratch.bin_entries;
+    entries.resize(std::max(entries_ + n, 2 * entries.size()));
+  }
+
+  // Bins the kept triangles out[0, kept) (slots used_ + r), in slot order. A small triangle's
+  // sample box mostly lies in one tile or straddles one tile border: those boxes' one or two tiles
+  // are found in lanes and appended without a branch per tile (the same tiles bin() gives: a box
+  // within one row or column of tiles reaches into each); the others go through bin().
+  void bin_batch(const RasterTriangle* out, int kept) {
+    static_assert(kTileSize == 64);
+    constexpr int kTileShift = 6;
+    // Record dwords (x_begin | x_end << 16) and (y_begin | y_end << 16), all in [0, 16384].
+    static_assert(offsetof(RasterTriangle, x_end) == offsetof(RasterTriangle, x_begin) + 2 &&
+                  offsetof(RasterTriangle, y_begin) == offsetof(RasterTriangle, x_begin) + 4 &&
+                  offsetof(RasterTriangle, y_end) == offsetof(RasterTriangle, x_begin) + 6);
+    const M8 lanes = M8::first(kept);
+    const int32_t* words = reinterpret_cast<const int32_t*>(out);
+    const I8 box = I8::step() * I8(sizeof(RasterTriangle) / 4) +
+                   I8(offsetof(RasterTriangle, x_begin) / 4);
+    const I8 xs = gather_masked(words, box, lanes, I8(0));
+    const I8 ys = gather_masked(words, box + I8(1), lanes, I8(0));
+    const I8 low(0xffff);
+    const I8 y_begin = ys & low, y_end = srl(ys, 16);
+    const I8 tx0 = (xs & low) >> kTileShift, tx1 = (srl(xs, 16) - I8(1)) >> kTileShift;
+    const I8 ty0 = y_begin >> kTileShift, ty1 = (y_end - I8(1)) >> kTileShift;
+    // x is never empty; dx, dy >= 0 where y is not.
+    const I8 dx = tx1 - tx0, dy = ty1 - ty0, extra = dx + dy;  // tiles past the first: 0 or 1
+    const unsigned fast = (lanes & (y_begin < y_end) & (extra <= I8(1))).bits();
+    const I8 tiles_x(s_.tiles_x);
+    const I8 first = ty0 * tiles_x + tx0;
+    alignas(32) int32_t first_tile[8], second_tile[8], second[8];
+    first.store(first_tile), (first + dx + dy * tiles_x).store(second_tile), extra.store(second);
+    // Locals, not members: the stores below could alias them (size_t is uint64_t).
+    uint32_t* const count = s_.scratch.bin_count.data();
+    uint64_t* entry = entry_room(2 * static_cast<std::size_t>(kept));
+    const uint64_t first_slot = used_;
+    std::size_t n = 0;
+    for (int r = 0; r < kept; ++r) {
+      if (!((fast >> r) & 1u)) {
+        entries_ += n, n = 0;
+        bin(out[r]);
+        entry = entry_room(2 * static_cast<std::size_t>(kept - r));
+        continue;
+      }
+      const uint64_t slot = first_slot + static_cast<uint64_t>(r);
+      const uint32_t t0 = static_cast<uint32_t>(first_tile[r]), t1 = static_cast<uint32_t>(second_tile[r]);
+      const uint32_t more = static_cast<uint32_t>(second[r]);
+      entry[n] = (uint64_t{t0} << 32) | slot;
+      entry[n + 1] = (uint64_t{t1} << 32) | slot;  // overwritten next when there is no second tile
+      ++count[t0];
+      count[t1] += more;  // t1 == t0 when more is 0
+      n += 1 + more;
+    }
+    entries_ += n;
+  }
+
+  // The bins of the tiles the triangle may cover a sample of. Out of line: inlined, it spilled
+  // bin_batch()'s loop registers.
+  [[gnu::noinline]] void bin(const RasterTriangle& t) {
     if (t.y_begin >= t.y_end) return;
     const uint32_t slot = t.slot;
     // The sample box is in [0, 16384] and not empty: unsigned division is a shift.
@@ -250,7 +317,8 @@ class DrawSetup {
     const int ty0 = tile_of(t.y_begin), ty1 = tile_of(t.y_end - 1);
     auto push = [&](int tx, int ty) {
       const uint32_t tile = static_cast<uint32_t>(ty * s_.tiles_x + tx);
-      s_.scratch.bin_entries.push_back((uint64_t{tile} << 32) | slot);
+      *entry_room(1) = (uint64_t{tile} << 32) | slot;
+      ++entries_;
       ++s_.scratch.bin_count[tile];
     };
     // One row or column of tiles: the triangle spans its box, so it crosses every tile border
@@ -285,6 +353,7 @@ class DrawSetup {
   const DrawInput& draw_;
   const ClipVolume& volume_;
   std::size_t& used_;  // slots taken in the frame
+  std::size_t entries_;  // entries of scratch.bin_entries written (the vector may be longer)
   const int nv_, stride_;
   const SetupDraw setup_;
 };

@@ -376,6 +376,61 @@ TEST(RasterCoverage, MixedTrianglesOfOneDrawMatchOracleInSubmissionOrder) {
   }
 }
 
+// Binning of small triangles within one draw (set up and binned eight at a time): boxes inside one
+// tile, across one vertical or one horizontal tile border (binned from lanes without the edge
+// test) and across a tile corner (the exact per-tile edge test), mixed within each batch of eight
+// and overlapping, so that a wrong or missing bin entry, or one out of submission order, changes
+// some sample's list of triangles.
+TEST(RasterCoverage, SmallTrianglesAtTileBordersOfOneDrawMatchOracleInSubmissionOrder) {
+  std::mt19937 rng(6464);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr int kTriangles = 4000;
+  std::vector<glm::vec4> positions;
+  std::vector<float> ids;
+  for (int i = 0; i < kTriangles; ++i) {
+    // Near a tile border point (x on a vertical border, y on a horizontal one, or both).
+    const double cx = 64.0 * (1 + static_cast<int>(u(rng) * 3)), cy = 64.0;
+    const double px = i % 4 == 1 ? cx - 20 + 40 * u(rng) : cx + 24 * (u(rng) - 0.5);
+    const double py = i % 4 == 2 ? cy - 20 + 40 * u(rng) : cy + 24 * (u(rng) - 0.5);
+    const double size = 0.5 + 12 * u(rng);
+    for (int k = 0; k < 3; ++k) {
+      positions.push_back(from_screen(px + size * u(rng), py + size * u(rng), 0.0, 1.0));
+      ids.push_back(static_cast<float>(i));
+    }
+  }
+  std::vector<uint32_t> indices(positions.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<uint32_t>(k);
+  DrawInput d;
+  d.positions = positions, d.varyings = ids, d.indices = indices;
+  d.cull = CullMode::none, d.needs_discard = true;
+  FrameDesc desc;
+  desc.width = kW, desc.height = kH, desc.num_varyings = 1;
+  raster::Frame frame(desc);
+  frame.add_draw(d);
+  frame.prepare();
+  std::vector<std::pair<uint32_t, uint32_t>> hits;
+  std::vector<uint8_t> image(kW * kH * 4);
+  raster::TileWorker worker;
+  frame.render_tiles(TriangleRecorder{&hits}, {raster::Target::Format::rgba8_srgb, image.data(), kW * 4},
+                     0, frame.num_tiles(), worker);
+  const PerSample fast = per_sample(hits);
+  std::vector<std::pair<uint32_t, uint32_t>> oracle_hits;
+  std::vector<OracleSample> samples;
+  for (uint32_t t = 0; t < kTriangles; ++t) {
+    samples.clear();
+    oracle_rasterize_triangle(d, t, {kW, kH, true}, samples);
+    for (const OracleSample& s : samples) oracle_hits.push_back({t, static_cast<uint32_t>(s.y * kW + s.x)});
+  }
+  const PerSample oracle = per_sample(oracle_hits);
+  EXPECT_GT(oracle.draws.size(), 10000u);
+  ASSERT_EQ(fast.draws.size(), oracle.draws.size());
+  for (int i = 0; i < kW * kH; ++i) {
+    const auto f0 = fast.draws.begin() + fast.start[i], f1 = fast.draws.begin() + fast.start[i + 1];
+    const auto o0 = oracle.draws.begin() + oracle.start[i], o1 = oracle.draws.begin() + oracle.start[i + 1];
+    ASSERT_TRUE(std::equal(f0, f1, o0, o1)) << "sample " << i % kW << "," << i / kW;
+  }
+}
+
 // prepare() once per draw appends each draw's bins after the earlier draws' (the same hits, in the
 // same order, as one prepare() of all of them).
 TEST(RasterCoverage, PreparingDrawByDrawKeepsSubmissionOrder) {
