@@ -293,17 +293,28 @@ template <bool kDiscard>
 // Draws one binned triangle into the tile's visibility buffer by the path for its size and returns
 // its depth-test passes per lane. Each path is its own function, so that each one's values get
 // the registers (one function holding all three spilled much of the small path's set-up).
+// Inlined into the bin loop (a call per small triangle cost its set-up a quarter more).
 template <bool kDiscard>
-I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t, const TileBounds& tile,
-                 const ShaderCalls& shader, TileWorker::State& w) {
+[[gnu::always_inline]] inline I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t,
+                                               const TileBounds& tile, const ShaderCalls& shader,
+                                               TileWorker::State& w) {
   const int y_first = std::max<int>(t.y_begin, tile.y0), y_last = std::min<int>(t.y_end, tile.y1);
   if (y_first >= y_last) return I8(0);
   const TriangleInTile box{tile.x0, tile.y0, tile.x1, std::max<int>(t.x_begin, tile.x0),
                            std::min<int>(t.x_end, tile.x1), y_first, y_last};
-  const int32_t extent = vertex_box_extent(t);
-  if (extent <= kBlockMaxExtent) return draw_small_triangle<kDiscard>(frame, t, box, shader, w);
+  const I8 vertices = vertex_lanes(t);
+  const int32_t extent = vertex_box_extent(vertices);
+  assert(extent == vertex_box_extent(t));
+  if (extent <= kBlockMaxExtent) return draw_small_triangle<kDiscard>(frame, t, vertices, box, shader, w);
   if (extent <= kBlock8x8MaxExtent) return draw_block8x8_triangle<kDiscard>(frame, t, box, shader, w);
   return draw_span_triangle<kDiscard>(frame, t, box, shader, w);
+}
+
+// Draws whose shader discards: out of line, off the bin loop's common path.
+[[gnu::noinline]] I8 draw_discarding_triangle(const Frame::State& frame, const RasterTriangle& t,
+                                              const TileBounds& tile, const ShaderCalls& shader,
+                                              TileWorker::State& w) {
+  return draw_triangle<true>(frame, t, tile, shader, w);
 }
 
 }  // namespace
@@ -330,7 +341,7 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
     if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);
     const RasterTriangle& t = triangles[bin[i]];
     if (t.discard && shader.discard != nullptr)
-      passed += draw_triangle<true>(frame, t, bounds, shader, w);
+      passed += draw_discarding_triangle(frame, t, bounds, shader, w);
     else
       passed += draw_triangle<false>(frame, t, bounds, shader, w);
   }

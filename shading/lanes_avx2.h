@@ -158,6 +158,9 @@ inline M8 is_finite(F8 a) {
 inline F8 select(M8 m, F8 a, F8 b) { return _mm256_blendv_ps(b.v, a.v, m.v); }
 // a where m, else 0.
 inline F8 mask_to_zero(M8 m, F8 a) { return _mm256_and_ps(m.v, a.v); }
+// a where lane m is negative, else b: the blend reads m's sign bits as they are (no compare
+// first, for an I8 whose sign is the condition).
+inline F8 select_negative(I8 m, F8 a, F8 b) { return _mm256_blendv_ps(b.v, a.v, _mm256_castsi256_ps(m.v)); }
 
 // ---- masked memory and gathers ----
 // Lanes outside m read as 0 and touch no memory.

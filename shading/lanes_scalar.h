@@ -182,6 +182,12 @@ inline F8 select(M8 m, F8 a, F8 b) {
   return r;
 }
 inline F8 mask_to_zero(M8 m, F8 a) { return select(m, a, F8(0.0f)); }
+// a where lane m is negative, else b.
+inline F8 select_negative(I8 m, F8 a, F8 b) {
+  F8 r;
+  for (int i = 0; i < 8; ++i) r.v[i] = m.v[i] < 0 ? a.v[i] : b.v[i];
+  return r;
+}
 
 // ---- masked memory and gathers ----
 inline F8 load_masked(const float* p, M8 m) {

@@ -143,6 +143,18 @@ TEST(Lanes, ComparisonsAreOrderedExceptNotEqual) {
   EXPECT_EQ(is_finite(F8::loadu(inf_lanes)).bits(), 0xf1u);
 }
 
+TEST(Lanes, SelectNegativeTakesTheFirstWhereTheSignBitIsSet) {
+  const int32_t m[8] = {-1, 0, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(),
+                        -(1 << 30), 1, 123456, -7};
+  const F8 r = select_negative(I8::loadu(m), F8::step(), F8(kNaN));
+  for (int l = 0; l < 8; ++l) {
+    if (m[l] < 0)
+      EXPECT_EQ(r[l], static_cast<float>(l)) << "lane " << l;
+    else
+      EXPECT_TRUE(std::isnan(r[l])) << "lane " << l;
+  }
+}
+
 TEST(Lanes, MasksCombineAndCount) {
   const M8 a = M8::from_bits(0b10110010), b = M8::from_bits(0b01100110);
   EXPECT_EQ((a & b).bits(), 0b00100010u);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "raster/block_raster.h"
+#include "raster/small_triangle_raster.h"
 #include "raster/frame.h"
 #include "raster/snap.h"
 #include "tests/raster_test_helpers.h"
@@ -261,6 +262,37 @@ TEST(RasterCoverage, Block8x8PathMatchesOracleAtItsSizeLimitAndBorders) {
   constexpr double kSmall = raster::kBlockMaxExtent / 256.0;
   const double extents[] = {kLimit, kLimit + 1.0 / 256, kLimit - 1.0 / 256, kSmall + 1.0 / 256, 100.0, 70.0};
   expect_paths_around_limit_match_oracle(raster::kBlockMaxExtent, raster::kBlock8x8MaxExtent, extents, 250, 2025);
+}
+
+// The small path's set-up in lanes (raster/small_triangle_raster.h) equals the scalar one: the
+// vertex box's larger side (any vertices of the guard band), and each edge's a, b and E
+// (edge_from_vertex) at points around small triangles, horizontal and vertical edges included.
+TEST(RasterCoverage, SmallPathLaneSetUpEqualsTheScalarOne) {
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int32_t> coord(-(1 << 23), 1 << 23), offset(-(1 << 13), 1 << 13);
+  for (int i = 0; i < 20000; ++i) {
+    raster::RasterTriangle t{};
+    const int32_t x = coord(rng), y = coord(rng);
+    const bool small = i % 2 == 0;  // E fits int32 around it: |a|, |b|, |X - Xi| <= 2^14
+    for (int k = 0; k < 3; ++k) {
+      t.x[k] = small ? x + offset(rng) : coord(rng);
+      t.y[k] = small ? y + offset(rng) : coord(rng);
+    }
+    if (i % 7 == 0) t.y[1] = t.y[0];  // a horizontal edge
+    if (i % 11 == 0) t.x[2] = t.x[1];  // a vertical one
+    const I8 v = raster::vertex_lanes(t);
+    ASSERT_EQ(raster::vertex_box_extent(v), raster::vertex_box_extent(t)) << "triangle " << i;
+    if (!small) continue;
+    const int32_t X = x + offset(rng), Y = y + offset(rng);
+    const raster::EdgeLanes e = raster::edge_lanes(v, X, Y);
+    for (int k = 0; k < 3; ++k) {
+      const raster::EdgeFromVertex ref = raster::edge_from_vertex(t, k);
+      ASSERT_EQ(e.a[k], ref.a) << "triangle " << i << " edge " << k;
+      ASSERT_EQ(e.b[k], ref.b) << "triangle " << i << " edge " << k;
+      ASSERT_EQ(e.e[k], int64_t{ref.a} * (X - ref.xi) + int64_t{ref.b} * (Y - ref.yi) - ref.bias)
+          << "triangle " << i << " edge " << k;
+    }
+  }
 }
 
 // Binning keeps a triangle only in the tiles where its exact edge functions admit a sample, and
