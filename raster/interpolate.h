@@ -60,6 +60,7 @@ inline void interpolate_attributes(const F8* plane, int num_varyings, bool deriv
   if (num_varyings == 0) return;
   const F8 inv_w = eval(kPlaneInvW);
   const F8 w = F8(1.0f) / inv_w;  // exact division: no rcp estimate on a pixel path
+  batch.w = w;
   const F8 qx = plane[kPlaneInvW + 1], qy = plane[kPlaneInvW + 2];
   const F8 per_pixel = w * F8(ssaa);
   for (int j = 0; j < num_varyings; ++j) {

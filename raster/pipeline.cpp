@@ -27,9 +27,50 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Varying layout per vertex (floats): world position, world normal, then RGBA vertex colour
-// when any mesh of the scene has colours.
-constexpr int kPosition = 0, kNormal = 3, kColor = 6;
+// Varying layout per vertex (floats): world position (orthographic cameras only), world normal,
+// then RGBA vertex colour when any mesh of the scene has colours. Under a perspective camera the
+// shader rebuilds the world position from the sample and its w (PositionFromW): three varyings
+// fewer to set up, fetch and interpolate.
+struct VaryingLayout {
+  int position = -1;  // first float of the world position; -1: rebuilt from w
+  int normal = 0;
+  int color = -1;     // first float of RGBA; -1: no colours
+  int count = 3;
+};
+
+VaryingLayout varying_layout(bool position_from_w, bool has_colors) {
+  VaryingLayout l;
+  if (!position_from_w) l.position = 0, l.normal = 3;
+  l.count = l.normal + 3;
+  if (has_colors) l.color = l.count, l.count += 4;
+  return l;
+}
+
+// The world position of a sample under a perspective projection, from its sample-grid centre
+// (xs, ys) and its clip w:  p = eye + w·(g0 + gx·xs + gy·ys).
+// Why: with rows m0, m1, m3 of clip_from_world (xyz parts R, w column t), a world point X has
+// x_clip = xn·w, y_clip = yn·w, w_clip = w, i.e. R·X = w·(xn, yn, 1) − t, with the viewport's
+// xn = 2·xs/Ws − 1, yn = 1 − 2·ys/Hs (raster/snap.h; Ws, Hs: the sample grid). So
+// X = −R⁻¹t + w·R⁻¹(xn, yn, 1): affine in w·xs, w·ys and w. Exact in real arithmetic for the
+// point the interpolated position would give (both lie on the sample's ray at the same w); R is
+// invertible for any perspective projection (w depends on depth), not for an orthographic one.
+struct PositionFromW {
+  glm::vec3 eye{0.0f}, g0{0.0f}, gx{0.0f}, gy{0.0f};  // m, m per sample (gx, gy)
+};
+
+PositionFromW position_from_w(const glm::mat4& clip_from_world, int samples_x, int samples_y) {
+  const glm::dmat4 m(clip_from_world);  // m[column][row]
+  glm::dmat3 r;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r[col][row] = m[col][row == 2 ? 3 : row];
+  const glm::dmat3 inv = glm::inverse(r);
+  PositionFromW out;
+  out.eye = glm::vec3(-(inv * glm::dvec3(m[3][0], m[3][1], m[3][3])));
+  out.g0 = glm::vec3(inv * glm::dvec3(-1.0, 1.0, 1.0));
+  out.gx = glm::vec3(inv * glm::dvec3(2.0 / samples_x, 0.0, 0.0));
+  out.gy = glm::vec3(inv * glm::dvec3(0.0, -2.0 / samples_y, 0.0));
+  return out;
+}
 
 bool scene_has_vertex_colors(const Scene& scene) {
   for (const Instance& inst : scene.instances)
@@ -155,20 +196,27 @@ class SceneShader {
   std::vector<DrawShading> draws;
   std::vector<ShadingLight> lights;
   Viewer viewer;
-  bool has_colors = false;
+  VaryingLayout layout;
+  PositionFromW from_w;  // when layout.position < 0
 
   void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
     const DrawShading& d = draws[b.draw];
     SurfaceLanes s;
-    for (int i = 0; i < 3; ++i) {
-      s.position[i] = b.varying[kPosition + i];
-      s.normal[i] = b.varying[kNormal + i];
+    if (layout.position < 0) {
+      const F8 xs = to_float(b.x) + F8(0.5f), ys = to_float(b.y) + F8(0.5f);
+      for (int i = 0; i < 3; ++i) {
+        const F8 ray = fma(F8(from_w.gx[i]), xs, fma(F8(from_w.gy[i]), ys, F8(from_w.g0[i])));
+        s.position[i] = fma(b.w, ray, F8(from_w.eye[i]));
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) s.position[i] = b.varying[layout.position + i];
     }
+    for (int i = 0; i < 3; ++i) s.normal[i] = b.varying[layout.normal + i];
     if (d.flip_back_normals) {
       for (F8& c : s.normal) c = select(b.front_facing, c, -c);
     }
-    if (has_colors) {
-      for (int i = 0; i < 3; ++i) s.color[i] = b.varying[kColor + i];
+    if (layout.color >= 0) {
+      for (int i = 0; i < 3; ++i) s.color[i] = b.varying[layout.color + i];
       s.has_color = true;
     }
     shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
@@ -177,7 +225,7 @@ class SceneShader {
   M8 discard(const raster::PixelBatch& b) const {
     const DrawShading& d = draws[b.draw];
     if (!d.discard_by_alpha) return M8(false);
-    return F8(d.alpha) * b.varying[kColor + 3] < F8(d.alpha_cutoff);
+    return F8(d.alpha) * b.varying[layout.color + 3] < F8(d.alpha_cutoff);
   }
 };
 
@@ -220,7 +268,8 @@ struct InstanceVertices {
 };
 
 void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
-                        int num_varyings, InstanceVertices& out) {
+                        const VaryingLayout& layout, InstanceVertices& out) {
+  const int num_varyings = layout.count;
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
   const size_t count = mesh.positions.size();
   out.clip.resize(count);
@@ -231,11 +280,12 @@ void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat
     float* o = &out.varyings[v * num_varyings];
     const glm::vec3 w = glm::vec3(world * p);
     const glm::vec3 n = normal_matrix * mesh.normals[v];
-    o[kPosition + 0] = w.x, o[kPosition + 1] = w.y, o[kPosition + 2] = w.z;
-    o[kNormal + 0] = n.x, o[kNormal + 1] = n.y, o[kNormal + 2] = n.z;
-    if (num_varyings > kColor) {
+    if (layout.position >= 0)
+      o[layout.position + 0] = w.x, o[layout.position + 1] = w.y, o[layout.position + 2] = w.z;
+    o[layout.normal + 0] = n.x, o[layout.normal + 1] = n.y, o[layout.normal + 2] = n.z;
+    if (layout.color >= 0) {
       const glm::vec4 c = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
-      o[kColor + 0] = c.r, o[kColor + 1] = c.g, o[kColor + 2] = c.b, o[kColor + 3] = c.a;
+      o[layout.color + 0] = c.r, o[layout.color + 1] = c.g, o[layout.color + 2] = c.b, o[layout.color + 3] = c.a;
     }
   }
 }
@@ -304,7 +354,11 @@ PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
   SceneShader shader;
   shader.lights = prepare_lights(scene, options);
   shader.viewer = camera.viewer;
-  shader.has_colors = scene_has_vertex_colors(scene);
+  const bool rebuild_position = !camera.viewer.orthographic;
+  shader.layout = varying_layout(rebuild_position, scene_has_vertex_colors(scene));
+  if (rebuild_position)
+    shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
+                                    options.height * options.ssaa);
   const ChosenMethods chosen = choose_methods(scene, options, shader.lights);
   const glm::vec3 ambient = scene.ambient;
   for (size_t m = 0; m < scene.materials.size(); ++m)
@@ -315,7 +369,7 @@ PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
   desc.width = options.width;
   desc.height = options.height;
   desc.ssaa = options.ssaa;
-  desc.num_varyings = shader.has_colors ? kColor + 4 : kColor;
+  desc.num_varyings = shader.layout.count;
   desc.far_plane = camera.far_plane;
   desc.background = options.background;
   state_ = std::make_unique<State>(desc);
@@ -344,7 +398,7 @@ PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
     const bool mask = mat.alpha_mode == AlphaMode::mask;
     if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
     d.discard_by_alpha = mask && !mesh.colors.empty();
-    transform_instance(mesh, inst.world, clip_from_object(camera, inst), desc.num_varyings,
+    transform_instance(mesh, inst.world, clip_from_object(camera, inst), st.shader.layout,
                        vertices[i]);
     raster::DrawInput draw;
     draw.positions = vertices[i].clip;

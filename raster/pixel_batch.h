@@ -27,6 +27,7 @@ struct PixelBatch {
   M8 mask;            // lanes to shade: covered and passed depth
   M8 front_facing;    // per lane: the triangle is front facing in screen space
   F8 depth;           // reversed-Z depth written for the lane (1 near, 0 far)
+  F8 w;               // clip-space w (1 / the interpolated 1/w); set when num_varyings > 0
   uint32_t draw = 0;  // index of the draw call; every lane of a batch belongs to the same draw
   int num_varyings = 0;
   F8 varying[kMaxVaryings];  // interpolated attribute values, perspective correct

@@ -148,9 +148,10 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   }
 
   const ShadeLists lists{sample, slot, dest, group_start, draw_first, tx0, ty0};
-  switch (nv) {  // the common varying counts with their loops unrolled
+  switch (nv) {  // the common varying counts with their loops unrolled (pipeline.cpp: 3, 7; 6, 10)
     case 3: shade_groups<3>(frame, lists, shader, w); break;
     case 6: shade_groups<6>(frame, lists, shader, w); break;
+    case 7: shade_groups<7>(frame, lists, shader, w); break;
     case 10: shade_groups<10>(frame, lists, shader, w); break;
     default: shade_groups<-1>(frame, lists, shader, w); break;
   }

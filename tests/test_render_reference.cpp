@@ -50,6 +50,36 @@ TEST(RenderReference, ExactMethodIsWithinOneLevelOfTheDoubleReference) {
   }
 }
 
+// The world position is rebuilt from the sample and w under a perspective camera (the sample
+// grid is width x ssaa wide) and interpolated under an orthographic one (pipeline.cpp): both stay
+// within one level of the reference, which interpolates the mesh's positions in double.
+TEST(RenderReference, ExactMethodIsWithinOneLevelWithSsaaAndAnOrthographicCamera) {
+  Scene scene = builtin_scene("default");
+  Camera ortho = scene.cameras[0];  // the same view: half extents at the spheres' distance
+  ortho.type = Camera::Type::orthographic;
+  ortho.xmag = 7.2f;
+  ortho.ymag = 4.05f;
+  ortho.zfar = 40.0f;
+  scene.cameras.push_back(ortho);
+  for (const int camera : {0, 1}) {
+    for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
+      RenderOptions o = small_default(model);
+      o.width = 320;
+      o.height = 180;
+      o.ssaa = camera == 0 ? 2 : 1;
+      o.camera = camera;
+      o.cosn = "exact";
+      const Rgba8Image fast = render_rgba8(scene, o);
+      EXPECT_LE(test::max_level_difference(test::reference_render(scene, o), fast.pixels), 1)
+          << name_of(model) << " camera " << camera;
+      int brightest = 0;
+      for (size_t i = 0; i < fast.pixels.size(); i += 4)
+        brightest = std::max<int>(brightest, fast.pixels[i]);
+      EXPECT_GT(brightest, 200) << name_of(model) << " camera " << camera;
+    }
+  }
+}
+
 TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
   const Scene scene = builtin_scene("default");
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
