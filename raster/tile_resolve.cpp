@@ -3,6 +3,7 @@
 // encoded through the exact table (raster/srgb.h), or RGBA32F linear. Alpha is the covered
 // fraction over the background alpha. Eight pixels of a row at a time.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include "raster/frame_state.h"
@@ -12,9 +13,63 @@
 
 namespace specula::raster {
 
+namespace {
+
+// The common case on its own, so that its loop keeps everything in registers: ssaa 1 into RGBA8.
+// The colour buffer holds the covered samples packed in row-major order (tile_shade.cpp):
+// `packed` counts the covered samples before the current eight. Samples outside the image are
+// never covered (setup clamps triangles to the sample grid), so skipping them keeps the count.
+void resolve_packed_rgba8(const Frame::State& frame, int tile, const Target& target,
+                          const TileWorker::State& w) {
+  const int px0 = (tile % frame.tiles_x) * kTileSize, py0 = (tile / frame.tiles_x) * kTileSize;
+  const int nx = std::min(kTileSize, frame.desc.width - px0);
+  const int ny = std::min(kTileSize, frame.desc.height - py0);
+  const glm::vec4 bg = frame.desc.background;
+  const Srgb8Encoder srgb8;
+  const I8 a = to_int_nearest(F8(std::clamp(bg.a, 0.0f, 1.0f)) * F8(255.0f));
+  const I8 background =
+      srgb8(F8(bg.r)) | (srgb8(F8(bg.g)) << 8) | (srgb8(F8(bg.b)) << 16) | (a << 24);
+  const I8 opaque(static_cast<int32_t>(0xff000000u));  // alpha 255: covered
+  const float* red = w.color[0];
+  const float* green = w.color[1];
+  const float* blue = w.color[2];
+  unsigned char* first_row = static_cast<unsigned char*>(target.pixels) +
+                             static_cast<std::size_t>(py0 - target.first_row) * target.row_stride_bytes;
+  for (int y = 0; y < ny; ++y) {
+    int32_t* out = reinterpret_cast<int32_t*>(first_row + static_cast<std::size_t>(y) * target.row_stride_bytes) + px0;
+    const int32_t* slot = w.slot + y * kTileSize;  // 8 samples past the row: padding
+    for (int x = 0; x < nx; x += 8) {
+      const M8 covered = I8::loadu(slot + x) != I8(kNoTriangle);
+      I8 pixels = background;
+      if (const unsigned bits = covered.bits(); bits != 0) {
+        const I8 unpack = unpack_index(bits);
+        const I8 code = srgb8(permute(F8::loadu(red), unpack)) |
+                        (srgb8(permute(F8::loadu(green), unpack)) << 8) |
+                        (srgb8(permute(F8::loadu(blue), unpack)) << 16) | opaque;
+        pixels = select(covered, code, background);
+        const int n = std::popcount(bits);
+        red += n, green += n, blue += n;
+      }
+      if (x + 8 <= nx) {
+        pixels.storeu(out + x);
+      } else {  // no store past the image's last pixel
+        alignas(32) int32_t lanes[8];
+        pixels.store(lanes);
+        std::memcpy(out + x, lanes, 4 * static_cast<std::size_t>(nx - x));
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void resolve_tile(const Frame::State& frame, int tile, const Target& target,
                   const TileWorker::State& w) {
   const int s = frame.desc.ssaa;
+  if (s == 1 && target.format == Target::Format::rgba8_srgb) {
+    resolve_packed_rgba8(frame, tile, target, w);
+    return;
+  }
   const int tile_pixels = kTileSize / s;
   const int px0 = (tile % frame.tiles_x) * tile_pixels, py0 = (tile / frame.tiles_x) * tile_pixels;
   const int px1 = std::min(px0 + tile_pixels, frame.desc.width);
@@ -24,29 +79,9 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
   auto* base = static_cast<unsigned char*>(target.pixels);
   const bool rgba8 = target.format == Target::Format::rgba8_srgb;
   const Srgb8Encoder srgb8;
-  alignas(32) int32_t background8[8];
-  {
-    const I8 a = to_int_nearest(F8(std::clamp(bg.a, 0.0f, 1.0f)) * F8(255.0f));
-    (srgb8(F8(bg.r)) | (srgb8(F8(bg.g)) << 8) | (srgb8(F8(bg.b)) << 16) | (a << 24))
-        .store(background8);
-  }
 
-  // Pixels px .. px + n - 1 of a row (n <= 8): no store past the image's last pixel.
-  auto store_rgba8 = [](unsigned char* row, int px, int n, I8 pixels) {
-    unsigned char* out = row + 4 * static_cast<std::size_t>(px);
-    if (n == 8) {
-      pixels.storeu(reinterpret_cast<int32_t*>(out));
-    } else {
-      alignas(32) int32_t lanes[8];
-      pixels.store(lanes);
-      std::memcpy(out, lanes, 4 * static_cast<std::size_t>(n));
-    }
-  };
-
-  // At ssaa 1 the colour buffer holds the covered samples packed in row-major order
-  // (tile_shade.cpp): `packed` counts the covered samples before the current eight. Samples
-  // outside the image are never covered (setup clamps triangles to the sample grid), so skipping
-  // them keeps the count.
+  // At ssaa 1 (here: float output) the colour buffer holds the covered samples packed in
+  // row-major order, as in resolve_packed_rgba8.
   int packed = 0;
   for (int py = py0; py < py1; ++py) {
     unsigned char* row = base + static_cast<std::size_t>(py - target.first_row) * target.row_stride_bytes;
@@ -56,21 +91,11 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       if (s == 1) {
         const int i = (py - py0) * kTileSize + (px - px0);  // 8 samples past the row: padding
         const M8 covered = I8::loadu(&w.slot[i]) != I8(kNoTriangle);
-        if (rgba8 && none(covered)) {  // all background: no encoding
-          std::memcpy(row + 4 * static_cast<std::size_t>(px), background8, 4 * static_cast<std::size_t>(n));
-          continue;
-        }
         const I8 unpack = unpack_index(covered.bits());
-        for (int c = 0; c < 3; ++c) rgba[c] = permute(F8::loadu(&w.color[c][packed]), unpack);
-        packed += count(covered);
-        if (rgba8) {  // encode the colours, then take the background's code where uncovered
-          const I8 code = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) | (srgb8(rgba[2]) << 16) |
-                          I8(static_cast<int32_t>(0xff000000u));  // alpha 255: covered
-          store_rgba8(row, px, n, select(covered, code, I8::load(background8)));
-          continue;
-        }
-        for (int c = 0; c < 3; ++c) rgba[c] = select(covered, rgba[c], F8(bg[c]));
+        for (int c = 0; c < 3; ++c)
+          rgba[c] = select(covered, permute(F8::loadu(&w.color[c][packed]), unpack), F8(bg[c]));
         rgba[3] = select(covered, F8(1.0f), F8(bg.a));
+        packed += count(covered);
       } else {
         // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k.
         F8 sum[3] = {F8(0.0f), F8(0.0f), F8(0.0f)}, covered(0.0f);
@@ -89,8 +114,15 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       }
       if (rgba8) {
         const I8 alpha = to_int_nearest(min(max(rgba[3], F8(0.0f)), F8(1.0f)) * F8(255.0f));
-        store_rgba8(row, px, n, srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) |
-                                    (srgb8(rgba[2]) << 16) | (alpha << 24));
+        const I8 pixels = srgb8(rgba[0]) | (srgb8(rgba[1]) << 8) | (srgb8(rgba[2]) << 16) | (alpha << 24);
+        unsigned char* out = row + 4 * static_cast<std::size_t>(px);
+        if (n == 8) {
+          pixels.storeu(reinterpret_cast<int32_t*>(out));
+        } else {  // no store past the image's last pixel
+          alignas(32) int32_t lanes[8];
+          pixels.store(lanes);
+          std::memcpy(out, lanes, 4 * static_cast<std::size_t>(n));
+        }
       } else {
         alignas(32) float c[4][8];
         for (int k = 0; k < 4; ++k) rgba[k].store(c[k]);
