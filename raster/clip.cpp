@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "shading/lanes.h"
 
@@ -35,8 +36,7 @@ bool is_finite(const glm::dvec4& v) {
 }
 
 void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
-                       const Viewport& viewport, unsigned* outcode, int32_t* x, int32_t* y,
-                       float* depth, float* inv_w) {
+                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped) {
   const int n = static_cast<int>(positions.size());
   if (n == 0) return;
   const float* p = &positions.data()->x;
@@ -46,9 +46,12 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
   for (int first = 0; first < n; first += 8) {
     const int count = std::min(8, n - first);
     // Lanes past the end repeat the last vertex; only `count` lanes are stored.
-    const I8 vertex = min(I8(first) + I8::step(), I8(n - 1)) * I8(4);
-    const F8 fx = gather(p, vertex), fy = gather(p, vertex + I8(1));
-    const F8 fz = gather(p, vertex + I8(2)), fw = gather(p, vertex + I8(3));
+    F8 position[4];
+    if (count == 8)
+      load_records4(p + 4 * static_cast<std::ptrdiff_t>(first), position);
+    else
+      gather_records4(p, min(I8(first) + I8::step(), I8(n - 1)), position);
+    const F8 fx = position[0], fy = position[1], fz = position[2], fw = position[3];
     const D8 vx(fx), vy(fy), vz(fz), vw(fw);
     // ClipVolume::outcode, plane by plane.
     I8 code = bit(vz + vw >= zero, kClipNear) | bit(vw - D8(kMinClipW) >= zero, kClipW) |
@@ -65,18 +68,16 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
     const I8 sx = to_int(((vx * iw * half_x + half_x) + magic) - magic);
     const I8 sy = to_int(((half_y - vy * iw * half_y) + magic) - magic);
     const F8 sd = to_float((vw - vz) * D8(0.5) * iw), sw = to_float(iw);
+    const F8 record[4] = {as_float(sx), as_float(sy), sd, sw};  // SnappedVertex fields
     if (count == 8) {
       code.storeu(reinterpret_cast<int32_t*>(outcode + first));
-      sx.storeu(x + first), sy.storeu(y + first), sd.storeu(depth + first), sw.storeu(inv_w + first);
+      store_records4(reinterpret_cast<float*>(snapped + first), record);
       continue;
     }
-    alignas(32) int32_t codes[8], xs[8], ys[8];
-    alignas(32) float ds[8], ws[8];
-    code.store(codes), sx.store(xs), sy.store(ys), sd.store(ds), sw.store(ws);
-    for (int k = 0; k < count; ++k) {
-      outcode[first + k] = static_cast<unsigned>(codes[k]);
-      x[first + k] = xs[k], y[first + k] = ys[k], depth[first + k] = ds[k], inv_w[first + k] = ws[k];
-    }
+    alignas(32) int32_t codes[8];
+    SnappedVertex last[8];
+    code.store(codes), store_records4(reinterpret_cast<float*>(last), record);
+    for (int k = 0; k < count; ++k) outcode[first + k] = static_cast<unsigned>(codes[k]), snapped[first + k] = last[k];
   }
 }
 

@@ -71,11 +71,10 @@ bool is_finite(const glm::dvec4& v);
 inline constexpr unsigned kClipInvalid = 1u << 31;
 
 // For each vertex: outcode[i] = volume.outcode(p) (kClipInvalid when !is_finite(p)) and, where
-// that is 0, the snapped vertex snap_vertex(p, viewport) in x, y, depth, inv_w (elsewhere those
-// are unspecified). Eight vertices at a time in double lanes with the scalar functions'
-// operations in their order (-ffp-contract=off), so the results are bit-identical to them.
+// that is 0, the snapped vertex snapped[i] = snap_vertex(p, viewport) (elsewhere unspecified).
+// Eight vertices at a time in double lanes with the scalar functions' operations in their order
+// (-ffp-contract=off), so the results are bit-identical to them.
 void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
-                       const Viewport& viewport, unsigned* outcode, int32_t* x, int32_t* y,
-                       float* depth, float* inv_w);
+                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped);
 
 }  // namespace specula::raster

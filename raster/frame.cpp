@@ -150,8 +150,7 @@ class DrawSetup {
     scratch.screen.resize(num_vertices);
     scratch.outcode.resize(num_vertices);
     classify_and_snap(draw_.positions, volume_, s_.viewport, scratch.outcode.data(),
-                      scratch.screen.x.data(), scratch.screen.y.data(), scratch.screen.depth.data(),
-                      scratch.screen.inv_w.data());
+                      scratch.screen.vertex.data());
     const SetupVertices screen = scratch.screen.view(nv_, draw_.varyings.data());
     const int32_t* outcode = reinterpret_cast<const int32_t*>(scratch.outcode.data());
     // Vertex indices are gathered as int32 (positions.size() < 2^31): an index >= 2^31 reads as
@@ -162,9 +161,12 @@ class DrawSetup {
     for (std::size_t t0 = 0; t0 < num_triangles; t0 += 8) {
       const M8 lanes = M8::first(static_cast<int>(std::min<std::size_t>(8, num_triangles - t0)));
       const int32_t* index = reinterpret_cast<const int32_t*>(&draw_.indices[3 * t0]);
-      const I8 i0 = gather_masked(index, step3, lanes, I8(0));
-      const I8 i1 = gather_masked(index, step3 + I8(1), lanes, I8(0));
-      const I8 i2 = gather_masked(index, step3 + I8(2), lanes, I8(0));
+      I8 triple[3];  // vertex indices 0, 1, 2 of each lane's triangle
+      if (t0 + 8 <= num_triangles)
+        load_records3(index, triple);
+      else
+        for (int k = 0; k < 3; ++k) triple[k] = gather_masked(index, step3 + I8(k), lanes, I8(0));
+      const I8 i0 = triple[0], i1 = triple[1], i2 = triple[2];
       const M8 valid = lanes & in_range(i0) & in_range(i1) & in_range(i2);
       const I8 c0 = gather_masked(outcode, i0, valid, I8(0)), c1 = gather_masked(outcode, i1, valid, I8(0)),
                c2 = gather_masked(outcode, i2, valid, I8(0));

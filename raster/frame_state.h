@@ -24,15 +24,12 @@ struct DrawRecord {
 
 // Post-transform vertices of one draw, plus the vertices clipping creates.
 struct ScreenVertices {
-  UninitializedVector<int32_t> x, y;
-  UninitializedVector<float> depth, inv_w;
+  UninitializedVector<SnappedVertex> vertex;
   std::vector<float> varyings;
-  void push(const SnappedVertex& s) {
-    x.push_back(s.x), y.push_back(s.y), depth.push_back(s.depth), inv_w.push_back(s.inv_w);
-  }
-  void resize(std::size_t n) { x.resize(n), y.resize(n), depth.resize(n), inv_w.resize(n); }
+  void push(const SnappedVertex& s) { vertex.push_back(s); }
+  void resize(std::size_t n) { vertex.resize(n); }
   SetupVertices view(int num_varyings, const float* vary) const {
-    return {x.data(), y.data(), depth.data(), inv_w.data(), vary, num_varyings};
+    return {vertex.data(), vary, num_varyings};
   }
 };
 

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace specula::raster {
@@ -24,11 +25,15 @@ struct Viewport {
   int width = 1, height = 1;
 };
 
+// A plain 16-byte record (no initialisers: arrays of them are left uninitialised until written;
+// setup loads a vertex as one four-field record, lanes gather_records4).
 struct SnappedVertex {
-  int32_t x = 0, y = 0;  // 24.8 fixed point, sample units; |x|, |y| <= kGuardBand * 256 + 1
-  float depth = 0;       // reversed-Z, (w - z) / (2w)
-  float inv_w = 0;       // 1 / w, w > 0
+  int32_t x, y;  // 24.8 fixed point, sample units; |x|, |y| <= kGuardBand * 256 + 1
+  float depth;   // reversed-Z, (w - z) / (2w)
+  float inv_w;   // 1 / w, w > 0
 };
+static_assert(sizeof(SnappedVertex) == 16 && offsetof(SnappedVertex, y) == 4 &&
+              offsetof(SnappedVertex, depth) == 8 && offsetof(SnappedVertex, inv_w) == 12);
 
 // Screen position of a clip-space vertex with w > 0 inside the guard band (see raster/clip.h):
 // X = round_half_even(256 * (x/w + 1) * width / 2), Y = round_half_even(256 * (1 - y/w) * height / 2),

@@ -52,8 +52,13 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
                          float* planes) {
   if (none(active)) return 0;
   i0 = select(active, i0, I8(0)), i1 = select(active, i1, I8(0)), i2 = select(active, i2, I8(0));
-  const I8 X0 = gather(v.x, i0), Y0 = gather(v.y, i0);
-  I8 X1 = gather(v.x, i1), Y1 = gather(v.y, i1), X2 = gather(v.x, i2), Y2 = gather(v.y, i2);
+  // Each vertex as one 16-byte record (x, y, depth, 1/w): two 16-byte loads per lane pair cost
+  // less than four gathers of one field each.
+  F8 r0[4], r1[4], r2[4];
+  const float* records = reinterpret_cast<const float*>(v.vertex);
+  gather_records4(records, i0, r0), gather_records4(records, i1, r1), gather_records4(records, i2, r2);
+  const I8 X0 = as_int(r0[0]), Y0 = as_int(r0[1]);
+  I8 X1 = as_int(r1[0]), Y1 = as_int(r1[1]), X2 = as_int(r2[0]), Y2 = as_int(r2[1]);
 
   // Twice the signed area in 1/65536 sample^2, exact in double (|products| < 2^49). y points down,
   // so a counter-clockwise triangle in NDC has a negative area here.
@@ -72,6 +77,10 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
     const I8 x1 = select(negative, X2, X1), x2 = select(negative, X1, X2);
     const I8 y1 = select(negative, Y2, Y1), y2 = select(negative, Y1, Y2);
     X1 = x1, X2 = x2, Y1 = y1, Y2 = y2;
+    for (int f = 2; f < 4; ++f) {  // depth, 1/w
+      const F8 f1 = select(negative, r2[f], r1[f]), f2 = select(negative, r1[f], r2[f]);
+      r1[f] = f1, r2[f] = f2;
+    }
   }
 
   // Sample box: centres 256x + 128 in [min X, max X], clamped to the grid (>> is floor).
@@ -93,8 +102,8 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
   const float kInvOne = 1.0f / kSubpixelOne;
   const D8 dx1(X1 - X0), dy1(Y1 - Y0), dx2(X2 - X0), dy2(Y2 - Y0);
   const D8 inv_det = D8(256.0) / select(negative, -area, area);
-  const F8 d0 = gather(v.depth, i0), d1 = gather(v.depth, i1), d2 = gather(v.depth, i2);
-  const F8 q0 = gather(v.inv_w, i0), q1 = gather(v.inv_w, i1), q2 = gather(v.inv_w, i2);
+  const F8 d0 = r0[2], d1 = r1[2], d2 = r2[2];
+  const F8 q0 = r0[3], q1 = r1[3], q2 = r2[3];
   F8 zx, zy, qx, qy;
   plane(D8(d0), D8(d1), D8(d2), dx1, dy1, dx2, dy2, inv_det, zx, zy);
   plane(D8(q0), D8(q1), D8(q2), dx1, dy1, dx2, dy2, inv_det, qx, qy);

@@ -97,10 +97,7 @@ inline constexpr int kPlaneSlack = 7;
 
 // Post-transform vertices a batch reads (indexed by the triangle's vertex indices).
 struct SetupVertices {
-  const int32_t* x = nullptr;  // 24.8, snapped
-  const int32_t* y = nullptr;
-  const float* depth = nullptr;  // reversed-Z
-  const float* inv_w = nullptr;
+  const SnappedVertex* vertex = nullptr;  // snapped position (24.8), reversed-Z depth, 1/w
   const float* varyings = nullptr;  // num_varyings per vertex (not divided by w)
   int num_varyings = 0;
 };

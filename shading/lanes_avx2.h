@@ -20,6 +20,7 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace specula {
@@ -204,6 +205,49 @@ inline void transpose8(F8 m[8]) {
 }
 
 // ---- horizontal ----
+// Records of four 32-bit fields (vec4-like structs), eight at a time: out[f] lane k = field f of
+// record k. load_records4 reads records p[0..7] in a row, gather_records4 record idx[k] of base
+// (idx >= 0); store_records4 is the inverse of load_records4 (record k = in[0..3] lane k).
+namespace lanes_detail {
+// r_i = record i | record i + 4 (i = 0..3) to fields.
+inline void records4_to_fields(__m256 r0, __m256 r1, __m256 r2, __m256 r3, F8 out[4]) {
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);  // x0 x1 y0 y1, z0 z1 w0 w1
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  out[0].v = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  out[1].v = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  out[2].v = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  out[3].v = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+inline __m256 two_records(const float* a, const float* b) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1);
+}
+}  // namespace lanes_detail
+inline void load_records4(const float* p, F8 out[4]) {
+  using lanes_detail::two_records;
+  lanes_detail::records4_to_fields(two_records(p, p + 16), two_records(p + 4, p + 20),
+                                   two_records(p + 8, p + 24), two_records(p + 12, p + 28), out);
+}
+inline void gather_records4(const float* base, I8 idx, F8 out[4]) {
+  using lanes_detail::two_records;
+  alignas(32) int32_t i[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx.v);
+  auto at = [&](int k) { return base + 4 * static_cast<std::ptrdiff_t>(i[k]); };
+  lanes_detail::records4_to_fields(two_records(at(0), at(4)), two_records(at(1), at(5)),
+                                   two_records(at(2), at(6)), two_records(at(3), at(7)), out);
+}
+inline void store_records4(float* p, const F8 in[4]) {
+  const __m256 t0 = _mm256_unpacklo_ps(in[0].v, in[1].v), t1 = _mm256_unpackhi_ps(in[0].v, in[1].v);
+  const __m256 t2 = _mm256_unpacklo_ps(in[2].v, in[3].v), t3 = _mm256_unpackhi_ps(in[2].v, in[3].v);
+  const __m256 r0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));  // record 0 | 4
+  const __m256 r1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));  // record 1 | 5
+  const __m256 r2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));  // record 2 | 6
+  const __m256 r3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));  // record 3 | 7
+  _mm256_storeu_ps(p, _mm256_permute2f128_ps(r0, r1, 0x20));
+  _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(r2, r3, 0x20));
+  _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(r0, r1, 0x31));
+  _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(r2, r3, 0x31));
+}
+
 inline float reduce_add(F8 a) {  // fixed order: ((0+4)+(2+6)) + ((1+5)+(3+7))
   __m128 s = _mm_add_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
   s = _mm_add_ps(s, _mm_movehl_ps(s, s));
@@ -255,6 +299,21 @@ inline I8 gather(const int32_t* base, I8 idx) {
 inline I8 gather_masked(const int32_t* base, I8 idx, M8 m, I8 otherwise) {
   return _mm256_mask_i32gather_epi32(otherwise.v, reinterpret_cast<const int*>(base), idx.v,
                                      _mm256_castps_si256(m.v), 4);
+}
+// Records of three int32 fields (e.g. a triangle's vertex indices), eight at a time:
+// out[j] lane k = p[3k + j].
+inline void load_records3(const int32_t* p, I8 out[3]) {
+  const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+  const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8));
+  const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 16));
+  // Field j of record k is element 3k + j: lane (3k + j) % 8 of a, b or c. Blend each lane from the
+  // vector that holds it, then move lane (3k + j) % 8 to lane k.
+  const __m256i f0 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x92), c, 0x24);
+  const __m256i f1 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x24), c, 0x49);
+  const __m256i f2 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x49), c, 0x92);
+  out[0].v = _mm256_permutevar8x32_epi32(f0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+  out[1].v = _mm256_permutevar8x32_epi32(f1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+  out[2].v = _mm256_permutevar8x32_epi32(f2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
 }
 inline I8 load_masked(const int32_t* p, M8 m) {
   return _mm256_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castps_si256(m.v));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -222,6 +223,22 @@ inline void transpose8(F8 m[8]) {
     for (int j = i + 1; j < 8; ++j) std::swap(m[i].v[j], m[j].v[i]);
 }
 
+// Records of four 32-bit fields (vec4-like structs), eight at a time: out[f] lane k = field f of
+// record k. load_records4 reads records p[0..7] in a row, gather_records4 record idx[k] of base
+// (idx >= 0); store_records4 is the inverse of load_records4 (record k = in[0..3] lane k).
+inline void gather_records4(const float* base, I8 idx, F8 out[4]) {
+  for (int k = 0; k < 8; ++k)
+    for (int f = 0; f < 4; ++f) out[f].v[k] = base[4 * static_cast<std::ptrdiff_t>(idx.v[k]) + f];
+}
+inline void load_records4(const float* p, F8 out[4]) {
+  for (int k = 0; k < 8; ++k)
+    for (int f = 0; f < 4; ++f) out[f].v[k] = p[4 * k + f];
+}
+inline void store_records4(float* p, const F8 in[4]) {
+  for (int k = 0; k < 8; ++k)
+    for (int f = 0; f < 4; ++f) p[4 * k + f] = in[f].v[k];
+}
+
 // ---- horizontal (same association order as the AVX2 version) ----
 inline float reduce_add(F8 a) {
   const float* v = a.v;
@@ -308,6 +325,12 @@ inline I8 gather_masked(const int32_t* base, I8 idx, M8 m, I8 otherwise) {
   I8 r;
   for (int i = 0; i < 8; ++i) r.v[i] = m.v[i] ? base[idx.v[i]] : otherwise.v[i];
   return r;
+}
+// Records of three int32 fields (e.g. a triangle's vertex indices), eight at a time:
+// out[j] lane k = p[3k + j].
+inline void load_records3(const int32_t* p, I8 out[3]) {
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) out[j].v[k] = p[3 * k + j];
 }
 inline I8 load_masked(const int32_t* p, M8 m) {
   I8 r;

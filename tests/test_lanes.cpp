@@ -251,6 +251,29 @@ TEST(Lanes, Transpose8SwapsRowsAndColumns) {
     for (int c = 0; c < 8; ++c) EXPECT_EQ(m[r][c], rows[c][r]) << "row " << r << " column " << c;
 }
 
+TEST(Lanes, RecordsOfFourAndThreeFieldsLoadGatherAndStore) {
+  std::vector<float> table(4 * 40);
+  for (std::size_t i = 0; i < table.size(); ++i) table[i] = static_cast<float>(i) + 0.25f;
+  F8 f[4];
+  load_records4(&table[4 * 3], f);  // records 3..10
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(f[j][k], table[4 * (3 + k) + j]) << "lane " << k << " field " << j;
+  const int32_t order[8] = {39, 0, 7, 7, 21, 2, 38, 5};
+  gather_records4(table.data(), I8::loadu(order), f);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(f[j][k], table[4 * order[k] + j]) << "lane " << k << " field " << j;
+  float out[32];
+  store_records4(out, f);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(out[4 * k + j], table[4 * order[k] + j]) << "record " << k;
+  int32_t triples[24];
+  for (int i = 0; i < 24; ++i) triples[i] = 100 + i;
+  I8 t[3];
+  load_records3(triples, t);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(t[j][k], 100 + 3 * k + j) << "lane " << k << " field " << j;
+}
+
 TEST(Lanes, ReductionsUseFixedOrder) {
   const float v[8] = {1e8f, 1.0f, -1e8f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
   const float want = ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));

@@ -50,10 +50,8 @@ TEST(RasterSnap, LanesMatchScalarOutcodeAndSnapBitForBit) {
       for (const int n : {0, 1, 7, 8, 9, 1003}) {
         const std::vector<glm::vec4> p = hard_positions(n, vp);
         std::vector<unsigned> code(n);
-        std::vector<int32_t> x(n), y(n);
-        std::vector<float> depth(n), inv_w(n);
-        raster::classify_and_snap(p, volume, vp, code.data(), x.data(), y.data(), depth.data(),
-                                  inv_w.data());
+        std::vector<raster::SnappedVertex> snapped(n);
+        raster::classify_and_snap(p, volume, vp, code.data(), snapped.data());
         int inside = 0;
         for (int i = 0; i < n; ++i) {
           const glm::dvec4 d(p[i]);
@@ -62,10 +60,10 @@ TEST(RasterSnap, LanesMatchScalarOutcodeAndSnapBitForBit) {
           if (expected != 0) continue;
           ++inside;
           const raster::SnappedVertex s = raster::snap_vertex(d, vp);
-          ASSERT_EQ(x[i], s.x) << "vertex " << i;
-          ASSERT_EQ(y[i], s.y) << "vertex " << i;
-          ASSERT_EQ(std::bit_cast<uint32_t>(depth[i]), std::bit_cast<uint32_t>(s.depth)) << i;
-          ASSERT_EQ(std::bit_cast<uint32_t>(inv_w[i]), std::bit_cast<uint32_t>(s.inv_w)) << i;
+          ASSERT_EQ(snapped[i].x, s.x) << "vertex " << i;
+          ASSERT_EQ(snapped[i].y, s.y) << "vertex " << i;
+          ASSERT_EQ(std::bit_cast<uint32_t>(snapped[i].depth), std::bit_cast<uint32_t>(s.depth)) << i;
+          ASSERT_EQ(std::bit_cast<uint32_t>(snapped[i].inv_w), std::bit_cast<uint32_t>(s.inv_w)) << i;
         }
         if (n == 1003) {
           EXPECT_GT(inside, 200);
