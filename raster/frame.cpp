@@ -204,14 +204,16 @@ class DrawSetup {
     if (candidates == 0) return;
     if (used_ + candidates > s_.triangles.size()) grow(used_ + candidates);
     RasterTriangle* out = &s_.triangles[used_];
+    I8 box[2];
     const unsigned kept_bits = setup_triangles(vertices, i0, i1, i2, active, setup_,
                                                static_cast<uint32_t>(used_), out,
-                                               &s_.planes[used_ * stride_]);
+                                               &s_.planes[used_ * stride_], box);
     const int kept = __builtin_popcount(kept_bits);
     s_.stats.triangles_culled += candidates - kept;
     s_.stats.triangles_rasterized += kept;
+    if (kept == 0) return;
     std::fill_n(&s_.slot_draw[used_], kept, setup_.draw);
-    bin_batch(out, kept);
+    bin_batch(out, kept_bits, box);
     used_ += kept;
   }
 
@@ -263,49 +265,45 @@ class DrawSetup {
     entries.resize(std::max(entries_ + n, 2 * entries.size()));
   }
 
-  // Bins the kept triangles out[0, kept) (slots used_ + r), in slot order. A small triangle's
+  // Bins the kept triangles out[0, kept) (slots used_ + r), in slot order; kept_bits and box are
+  // setup_triangles()' result (kept triangle r is the r-th lane of kept_bits). A small triangle's
   // sample box mostly lies in one tile or straddles one tile border: those boxes' one or two tiles
   // are found in lanes and appended without a branch per tile (the same tiles bin() gives: a box
   // within one row or column of tiles reaches into each); the others go through bin().
-  void bin_batch(const RasterTriangle* out, int kept) {
+  void bin_batch(const RasterTriangle* out, unsigned kept_bits, const I8 box[2]) {
     static_assert(kTileSize == 64);
     constexpr int kTileShift = 6;
-    // Record dwords (x_begin | x_end << 16) and (y_begin | y_end << 16), all in [0, 16384].
-    static_assert(offsetof(RasterTriangle, x_end) == offsetof(RasterTriangle, x_begin) + 2 &&
-                  offsetof(RasterTriangle, y_begin) == offsetof(RasterTriangle, x_begin) + 4 &&
-                  offsetof(RasterTriangle, y_end) == offsetof(RasterTriangle, x_begin) + 6);
-    const M8 lanes = M8::first(kept);
-    const int32_t* words = reinterpret_cast<const int32_t*>(out);
-    const I8 box = I8::step() * I8(sizeof(RasterTriangle) / 4) +
-                   I8(offsetof(RasterTriangle, x_begin) / 4);
-    const I8 xs = gather_masked(words, box, lanes, I8(0));
-    const I8 ys = gather_masked(words, box + I8(1), lanes, I8(0));
+    // box: (x_begin | x_end << 16) and (y_begin | y_end << 16), all in [0, 16384].
+    const I8 xs = box[0], ys = box[1];
     const I8 low(0xffff);
     const I8 y_begin = ys & low, y_end = srl(ys, 16);
     const I8 tx0 = (xs & low) >> kTileShift, tx1 = (srl(xs, 16) - I8(1)) >> kTileShift;
     const I8 ty0 = y_begin >> kTileShift, ty1 = (y_end - I8(1)) >> kTileShift;
     // x is never empty; dx, dy >= 0 where y is not.
     const I8 dx = tx1 - tx0, dy = ty1 - ty0, extra = dx + dy;  // tiles past the first: 0 or 1
-    const unsigned fast = (lanes & (y_begin < y_end) & (extra <= I8(1))).bits();
+    const unsigned fast = kept_bits & ((y_begin < y_end) & (extra <= I8(1))).bits();
     const I8 tiles_x(s_.tiles_x);
     const I8 first = ty0 * tiles_x + tx0;
     alignas(32) int32_t first_tile[8], second_tile[8], second[8];
     first.store(first_tile), (first + dx + dy * tiles_x).store(second_tile), extra.store(second);
+    const int kept = __builtin_popcount(kept_bits);
     // Locals, not members: the stores below could alias them (size_t is uint64_t).
     uint32_t* const count = s_.scratch.bin_count.data();
     uint64_t* entry = entry_room(2 * static_cast<std::size_t>(kept));
     const uint64_t first_slot = used_;
     std::size_t n = 0;
-    for (int r = 0; r < kept; ++r) {
-      if (!((fast >> r) & 1u)) {
+    int r = 0;
+    for (unsigned bits = kept_bits; bits != 0; bits &= bits - 1, ++r) {
+      const int lane = __builtin_ctz(bits);
+      if (!((fast >> lane) & 1u)) {
         entries_ += n, n = 0;
         bin(out[r]);
         entry = entry_room(2 * static_cast<std::size_t>(kept - r));
         continue;
       }
       const uint64_t slot = first_slot + static_cast<uint64_t>(r);
-      const uint32_t t0 = static_cast<uint32_t>(first_tile[r]), t1 = static_cast<uint32_t>(second_tile[r]);
-      const uint32_t more = static_cast<uint32_t>(second[r]);
+      const uint32_t t0 = static_cast<uint32_t>(first_tile[lane]), t1 = static_cast<uint32_t>(second_tile[lane]);
+      const uint32_t more = static_cast<uint32_t>(second[lane]);
       entry[n] = (uint64_t{t0} << 32) | slot;
       entry[n + 1] = (uint64_t{t1} << 32) | slot;  // overwritten next when there is no second tile
       ++count[t0];

@@ -49,7 +49,7 @@ static_assert(offsetof(RasterTriangle, x_begin) == 24 && offsetof(RasterTriangle
 
 unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
                          const SetupDraw& draw, uint32_t first_slot, RasterTriangle* raster,
-                         float* planes) {
+                         float* planes, I8 box[2]) {
   if (none(active)) return 0;
   i0 = select(active, i0, I8(0)), i1 = select(active, i1, I8(0)), i2 = select(active, i2, I8(0));
   // Each vertex as one 16-byte record (x, y, depth, 1/w): two 16-byte loads per lane pair cost
@@ -111,9 +111,10 @@ unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
 
   // RasterTriangle rows: dwords 0-7 vertices and the sample box (int16 pairs, low half first:
   // both in [0, 16384]), 8-15 depth plane, draw, discard, slot (written after) and padding.
+  box[0] = x_begin | (x_end << 16), box[1] = y_begin | (y_end << 16);
   {
     F8 row[8] = {as_float(X0), as_float(X1), as_float(X2), as_float(Y0), as_float(Y1), as_float(Y2),
-                 as_float(x_begin | (x_end << 16)), as_float(y_begin | (y_end << 16))};
+                 as_float(box[0]), as_float(box[1])};
     float* out = reinterpret_cast<float*>(raster);
     store_rows(row, keep_bits, out, sizeof(RasterTriangle) / sizeof(float));
     const F8 draw_index = as_float(I8(static_cast<int32_t>(draw.draw)));
