@@ -260,9 +260,15 @@ class DrawSetup {
     if (entries_ + n > entries.size()) [[unlikely]] grow_entries(n);
     return entries.data() + entries_;
   }
+  // Grows into the capacity when it suffices, else to twice the capacity. Not from size(): run()
+  // trims the vector to the entries written at the end of each draw, so growing from its size
+  // reallocated and copied every entry once per draw (a 50-draw, 1M-triangle scene: 3x the
+  // prepare time).
   [[gnu::noinline]] void grow_entries(std::size_t n) {
     UninitializedVector<uint64_t>& entries = s_.scratch.bin_entries;
-    entries.resize(std::max(entries_ + n, 2 * entries.size()));
+    std::size_t room = entries.capacity();
+    if (entries_ + n > room) room = std::max(entries_ + n, 2 * room);
+    entries.resize(room);  // within the capacity: no allocation, nothing written
   }
 
   // Bins the kept triangles out[0, kept) (slots used_ + r), in slot order; kept_bits and box are
