@@ -346,6 +346,16 @@ struct TriangleRecorder {
   }
 };
 
+// Each sample's triangles (varying 0), in the order drawn, of a prepared kW x kH frame.
+PerSample recorded_triangles(const raster::Frame& frame) {
+  std::vector<std::pair<uint32_t, uint32_t>> hits;
+  std::vector<uint8_t> image(kW * kH * 4);
+  raster::TileWorker worker;
+  frame.render_tiles(TriangleRecorder{&hits}, {raster::Target::Format::rgba8_srgb, image.data(), kW * 4},
+                     0, frame.num_tiles(), worker);
+  return per_sample(hits);
+}
+
 // Setup takes a draw's triangles eight at a time, and a group mixes triangles set up as they are,
 // clipped ones (their pieces take their place), ones culled by outcode or facing and invalid ones
 // (kept triangles are written without gaps): every triangle covers the oracle's samples, and per
@@ -377,12 +387,7 @@ TEST(RasterCoverage, MixedTrianglesOfOneDrawMatchOracleInSubmissionOrder) {
   raster::Frame frame(desc);
   for (const DrawInput& d : draws) frame.add_draw(d);
   frame.prepare();
-  std::vector<std::pair<uint32_t, uint32_t>> hits;
-  std::vector<uint8_t> image(kW * kH * 4);
-  raster::TileWorker worker;
-  frame.render_tiles(TriangleRecorder{&hits}, {raster::Target::Format::rgba8_srgb, image.data(), kW * 4},
-                     0, frame.num_tiles(), worker);
-  const PerSample fast = per_sample(hits);
+  const PerSample fast = recorded_triangles(frame);
   std::vector<std::pair<uint32_t, uint32_t>> oracle_hits;
   std::vector<OracleSample> samples;
   for (std::size_t i = 0; i < draws.size(); ++i)
@@ -440,12 +445,7 @@ TEST(RasterCoverage, SmallTrianglesAtTileBordersOfOneDrawMatchOracleInSubmission
   raster::Frame frame(desc);
   frame.add_draw(d);
   frame.prepare();
-  std::vector<std::pair<uint32_t, uint32_t>> hits;
-  std::vector<uint8_t> image(kW * kH * 4);
-  raster::TileWorker worker;
-  frame.render_tiles(TriangleRecorder{&hits}, {raster::Target::Format::rgba8_srgb, image.data(), kW * 4},
-                     0, frame.num_tiles(), worker);
-  const PerSample fast = per_sample(hits);
+  const PerSample fast = recorded_triangles(frame);
   std::vector<std::pair<uint32_t, uint32_t>> oracle_hits;
   std::vector<OracleSample> samples;
   for (uint32_t t = 0; t < kTriangles; ++t) {
