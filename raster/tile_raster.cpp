@@ -332,11 +332,13 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   for (int i = 0; i < kBoundBlocks + 8; i += 8) minus_inf.store(&w.depth_bound[i]);
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
 
-  // The bin holds slots into the frame's triangle array: the reads are scattered, so each record
-  // is prefetched kPrefetch triangles ahead.
-  constexpr std::size_t kPrefetch = 16;
+  // The bin holds slots into the frame's triangle array: the reads are scattered (mostly misses
+  // to L3 or memory), so each record is prefetched kPrefetch triangles ahead, and the first
+  // kPrefetch before the loop (without them every tile began with that many misses in a row).
+  constexpr std::size_t kPrefetch = 32;
   const std::span<const uint32_t> bin = frame.bin(tile);
   const RasterTriangle* triangles = frame.triangles.data();
+  for (std::size_t i = 0; i < std::min(kPrefetch, bin.size()); ++i) __builtin_prefetch(&triangles[bin[i]]);
   for (std::size_t i = 0; i < bin.size(); ++i) {
     if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);
     const RasterTriangle& t = triangles[bin[i]];

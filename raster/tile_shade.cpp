@@ -22,6 +22,7 @@ namespace {
 struct ShadeLists {
   const int32_t* sample;  // index in the tile
   const int32_t* slot;    // triangle
+  const int32_t* depth;   // the bits of the sample's depth in the visibility buffer
   const int32_t* dest;    // colour buffer entry; null: entry i for list entry i
   const std::vector<uint32_t>& group_start;
   uint32_t draw_first;
@@ -52,8 +53,8 @@ void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderC
       const I8 x = (at & I8(kTileSize - 1)) + I8(in.tx0);
       static_assert(kTileSize == 64, "sample index = 64 * row + column");
       const I8 y = srl(at, 6) + I8(in.ty0);
-      interpolate_visible<kVaryings>(planes, nv, derivatives, ssaa, triangle, x, y,
-                                     gather(w.depth, at), batch);
+      const F8 depth = as_float(select(lanes, I8::loadu(in.depth + i), I8(in.depth[i])));
+      interpolate_visible<kVaryings>(planes, nv, derivatives, ssaa, triangle, x, y, depth, batch);
       batch.mask = lanes;
       F8 rgb[3];
       shader.shade(shader.shader, batch, rgb);
@@ -99,13 +100,16 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     }
   }
 
-  // Visible samples, row-major: `sample` (index in the tile) and `slot`, eight samples at a time
-  // left-packed by the covered mask (branch-free: a bit loop mispredicts once per 8 samples).
+  // Visible samples, row-major: `sample` (index in the tile), `slot` and `depth` (its bits),
+  // eight samples at a time left-packed by the covered mask (branch-free: a bit loop mispredicts
+  // once per 8 samples). Packing the depth here costs a permute per 8 samples where reading it
+  // per batch would cost a gather.
   std::vector<int32_t>& visible = w.visible;
   constexpr int kListSize = kTileSamples + 8;  // +8: a full-width store at the list's end
-  visible.resize(5 * kListSize);
+  visible.resize(7 * kListSize);
   int32_t* sample = visible.data();
   int32_t* slot = sample + kListSize;
+  int32_t* depth = slot + kListSize;
   int num_visible = 0;
   for (int i = 0; i < kTileSamples; i += 8) {
     const I8 slots = I8::load(&w.slot[i]);
@@ -113,6 +117,7 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     const I8 pack = pack_index(covered.bits());
     permute(I8::step() + I8(i), pack).storeu(&sample[num_visible]);
     permute(slots, pack).storeu(&slot[num_visible]);
+    permute(as_int(F8::load(&w.depth[i])), pack).storeu(&depth[num_visible]);
     num_visible += count(covered);
   }
   if (num_visible == 0) return;
@@ -129,25 +134,28 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     group_start.assign(num_groups + 1, 0);
     for (int i = 0; i < num_visible; ++i) ++group_start[frame.slot_draw[slot[i]] - draw_first + 1];
     for (uint32_t g = 0; g < num_groups; ++g) group_start[g + 1] += group_start[g];
-    int32_t* sorted_sample = slot + kListSize;
+    int32_t* sorted_sample = depth + kListSize;
     int32_t* sorted_slot = sorted_sample + kListSize;
-    int32_t* sorted_dest = sorted_slot + kListSize;
+    int32_t* sorted_depth = sorted_slot + kListSize;
+    int32_t* sorted_dest = sorted_depth + kListSize;
     std::vector<uint32_t>& fill = w.group_fill;
     fill.assign(group_start.begin(), group_start.end() - 1);
     for (int i = 0; i < num_visible; ++i) {
       const uint32_t at = fill[frame.slot_draw[slot[i]] - draw_first]++;
       sorted_sample[at] = sample[i];
       sorted_slot[at] = slot[i];
+      sorted_depth[at] = depth[i];
       sorted_dest[at] = packed_colour ? i : sample[i];
     }
     sample = sorted_sample;
     slot = sorted_slot;
+    depth = sorted_depth;
     dest = sorted_dest;
   } else {
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
 
-  const ShadeLists lists{sample, slot, dest, group_start, draw_first, tx0, ty0};
+  const ShadeLists lists{sample, slot, depth, dest, group_start, draw_first, tx0, ty0};
   switch (nv) {  // the common varying counts with their loops unrolled (pipeline.cpp: 3, 7; 6, 10)
     case 3: shade_groups<3>(frame, lists, shader, w); break;
     case 6: shade_groups<6>(frame, lists, shader, w); break;
