@@ -24,6 +24,9 @@ int exact_code(float x) {
 constexpr uint32_t kOneBits = 0x3f800000u;  // 1.0f
 constexpr int kBucketShift = 16;
 constexpr int32_t kNoSplit = 0xffff;  // no low 16 bits are > this: the bucket has one code
+// An entry: code << 16 | (0xffff - split), so that adding x's low 16 bits carries into the code
+// exactly when they are > split.
+int32_t entry_of(int code, int32_t split) { return code << 16 | (kNoSplit - split); }
 
 struct Table {
   std::vector<int32_t> entry;
@@ -44,7 +47,7 @@ struct Table {
     threshold[256] = UINT32_MAX;
     const uint32_t first = threshold[1] >> kBucketShift, last = kOneBits >> kBucketShift;
     first_bucket = static_cast<int32_t>(first) - 1;
-    entry.push_back(kNoSplit);  // code 0: every float below bucket `first` is below threshold[1]
+    entry.push_back(entry_of(0, kNoSplit));  // every float below bucket `first` is below threshold[1]
     int code = 0;
     for (uint32_t b = first; b <= last; ++b) {
       const uint32_t start = b << kBucketShift, end = start + (1u << kBucketShift);  // [start, end)
@@ -54,7 +57,7 @@ struct Table {
         split = static_cast<int32_t>(threshold[code + 1] - start) - 1;  // >= 0: past `start`
         if (threshold[code + 2] < end) std::abort();  // two boundaries in one bucket: cannot happen
       }
-      entry.push_back(code << 16 | split);
+      entry.push_back(entry_of(code, split));
     }
     if (entry.back() >> 16 != 255) std::abort();  // 1.0's bucket: code 255 throughout
   }
@@ -70,13 +73,13 @@ const Table& table() {
 Srgb8Encoder::Srgb8Encoder()
     : entry_(table().entry.data()),
       first_bucket_(table().first_bucket),
-      last_entry_(static_cast<int32_t>(table().entry.size()) - 1) {}
+      lowest_(std::bit_cast<float>(static_cast<uint32_t>(table().first_bucket) << 16)) {}
 
 uint8_t Srgb8Encoder::operator()(float x) const {
-  const uint32_t bits = std::bit_cast<uint32_t>(x > 0.0f ? x : 0.0f);  // NaN -> 0, like the lanes
-  const int32_t bucket = std::clamp(static_cast<int32_t>(bits >> 16) - first_bucket_, 0, last_entry_);
-  const int32_t e = entry_[bucket];
-  return static_cast<uint8_t>((e >> 16) + (static_cast<int32_t>(bits & 0xffff) > (e & 0xffff)));
+  const float clamped = std::min(x > lowest_ ? x : lowest_, 1.0f);  // NaN -> lowest_, like the lanes
+  const uint32_t bits = std::bit_cast<uint32_t>(clamped);
+  const int32_t e = entry_[static_cast<int32_t>(bits >> 16) - first_bucket_];
+  return static_cast<uint8_t>((e + static_cast<int32_t>(bits & 0xffff)) >> 16);
 }
 
 uint8_t encode_srgb8(float x) { return Srgb8Encoder()(x); }

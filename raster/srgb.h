@@ -6,9 +6,10 @@
 // mantissa bits), from the bucket of the smallest float with code 1 up to 1.0 (about 1600
 // entries, 6.5 KB: stays in L1). A bucket spans at most one code boundary (the steepest the curve
 // gets is 0.61 codes per bucket, at x = 1; the table build checks it), so an entry holds the
-// code at the bucket's start and the low 16 bits of the first float of the next code:
-//     code = entry.code + (low 16 bits of x > entry.split)
-// One lookup per lane and integer compares, no float round trip and no search loop. The
+// code at the bucket's start and the low 16 bits of the first float of the next code (split):
+//     code = entry.code + (low 16 bits of x > split),
+// stored as code << 16 | (0xffff - split), so that code = (entry + low 16 bits of x) >> 16.
+// One lookup per lane and three integer operations, no float round trip and no search loop. The
 // boundaries themselves are found by bisection over float bit patterns against the double
 // formula.
 #pragma once
@@ -29,19 +30,19 @@ class Srgb8Encoder {
 
   // Codes 0..255 in int32 lanes, bit-identical to encode_srgb8(float) lane by lane.
   I8 operator()(F8 linear) const {
-    // max(x, 0): NaN, -0 and negatives become +0 (lanes.h: max returns b on NaN).
-    const I8 bits = as_int(max(linear, F8(0.0f)));
-    const I8 bucket = min(max(srl(bits, 16) - I8(first_bucket_), I8(0)), I8(last_entry_));
-    const I8 entry = gather(entry_, bucket);
-    // to_i8 is -1 where the low bits lie past the split.
-    return srl(entry, 16) - to_i8((bits & I8(0xffff)) > (entry & I8(0xffff)));
+    // Clamped to [the first float of entry 0, 1]: NaN, zero and negatives take entry 0 (code 0;
+    // lanes.h: max returns b on NaN), 1 and above the last entry (code 255).
+    const I8 bits = as_int(min(max(linear, F8(lowest_)), F8(1.0f)));
+    const I8 entry = gather(entry_, srl(bits, 16) - I8(first_bucket_));
+    return srl(entry + (bits & I8(0xffff)), 16);
   }
   uint8_t operator()(float linear) const;
 
  private:
-  const int32_t* entry_;  // code << 16 | split; entry 0 holds every float below the first bucket
+  const int32_t* entry_;  // code << 16 | (0xffff - split); entry 0 holds every float below the
+                          // first bucket; the last entry is 1.0's (code 255)
   int32_t first_bucket_;  // top 16 bits of the floats of entry 1, minus 1
-  int32_t last_entry_;    // the entry of 1.0 and everything above: code 255
+  float lowest_;          // the first float of entry 0's bucket (bits first_bucket_ << 16)
 };
 
 uint8_t encode_srgb8(float linear);
