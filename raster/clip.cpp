@@ -43,6 +43,10 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
   const D8 half_x(128.0 * viewport.width), half_y(128.0 * viewport.height);
   const D8 zero(0.0), magic(6755399441055744.0);  // snap_vertex's round-half-even constant
   auto bit = [](M8 inside, unsigned b) { return select(inside, I8(0), I8(static_cast<int32_t>(b))); };
+  // For |x|, |y| <= 2w: x + kx_lo w >= 3w, kx_hi w - x >= w, and the same in y. True for every
+  // grid of at most 16384 samples a side (the factors are 1 + 2G/size and 2G/size - 1, G = 32768).
+  const bool guard_factors_ok = volume.kx_lo >= 5.0 && volume.ky_lo >= 5.0 && volume.kx_hi >= 3.0 &&
+                                volume.ky_hi >= 3.0;
   for (int first = 0; first < n; first += 8) {
     const int count = std::min(8, n - first);
     // Lanes past the end repeat the last vertex; only `count` lanes are stored.
@@ -53,13 +57,20 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
       gather_records4(p, min(I8(first) + I8::step(), I8(n - 1)), position);
     const F8 fx = position[0], fy = position[1], fz = position[2], fw = position[3];
     const D8 vx(fx), vy(fy), vz(fz), vw(fw);
-    // ClipVolume::outcode, plane by plane.
-    I8 code = bit(vz + vw >= zero, kClipNear) | bit(vw - D8(kMinClipW) >= zero, kClipW) |
-              bit(vx + D8(volume.kx_lo) * vw >= zero, kClipLeft) |
-              bit(D8(volume.kx_hi) * vw - vx >= zero, kClipRight) |
-              bit(D8(volume.ky_lo) * vw - vy >= zero, kClipTop) |
-              bit(vy + D8(volume.ky_hi) * vw >= zero, kClipBottom);
-    if (volume.far_plane) code = code | bit(vw - vz >= zero, kClipFar);
+    // ClipVolume::outcode, plane by plane. Near, far and w test the sign of a double sum or
+    // difference of two floats (z + w, w - z, w - 2^-20): correctly rounded, it has the exact
+    // sign, so comparing the floats (z >= -w, w >= z, w >= 2^-20) is the same test.
+    I8 code = bit(fz >= -fw, kClipNear) | bit(fw >= F8(static_cast<float>(kMinClipW)), kClipW);
+    if (volume.far_plane) code = code | bit(fw >= fz, kClipFar);
+    // The guard band in double, unless every lane has w > 0 and |x|, |y| <= 2w: then each guard
+    // distance is at least w > 0 (factors >= 5 and >= 3, see guard_factors_ok), rounding included.
+    const F8 w2 = fw + fw;
+    if (!guard_factors_ok || !all((fw > F8::zero()) & (abs(fx) <= w2) & (abs(fy) <= w2))) {
+      code = code | bit(vx + D8(volume.kx_lo) * vw >= zero, kClipLeft) |
+             bit(D8(volume.kx_hi) * vw - vx >= zero, kClipRight) |
+             bit(D8(volume.ky_lo) * vw - vy >= zero, kClipTop) |
+             bit(vy + D8(volume.ky_hi) * vw >= zero, kClipBottom);
+    }
     // Finite (is_finite() in double; a float is finite exactly when its double is).
     const M8 finite = is_finite(fx) & is_finite(fy) & is_finite(fz) & is_finite(fw);
     code = select(finite, code, I8(static_cast<int32_t>(kClipInvalid)));

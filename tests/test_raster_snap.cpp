@@ -42,33 +42,65 @@ std::vector<glm::vec4> hard_positions(int count, const Viewport& vp) {
   return p;
 }
 
+// Runs classify_and_snap on p and checks every vertex against the scalar functions; returns the
+// number of vertices inside every plane.
+int expect_lanes_match_scalar(const std::vector<glm::vec4>& p, const ClipVolume& volume, const Viewport& vp) {
+  const int n = static_cast<int>(p.size());
+  std::vector<unsigned> code(n);
+  std::vector<raster::SnappedVertex> snapped(n);
+  raster::classify_and_snap(p, volume, vp, code.data(), snapped.data());
+  int inside = 0;
+  for (int i = 0; i < n; ++i) {
+    const glm::dvec4 d(p[i]);
+    const unsigned expected = raster::is_finite(d) ? volume.outcode(d) : raster::kClipInvalid;
+    EXPECT_EQ(code[i], expected) << "vertex " << i << " of " << n;
+    if (expected != 0) continue;
+    ++inside;
+    const raster::SnappedVertex s = raster::snap_vertex(d, vp);
+    EXPECT_EQ(snapped[i].x, s.x) << "vertex " << i;
+    EXPECT_EQ(snapped[i].y, s.y) << "vertex " << i;
+    EXPECT_EQ(std::bit_cast<uint32_t>(snapped[i].depth), std::bit_cast<uint32_t>(s.depth)) << i;
+    EXPECT_EQ(std::bit_cast<uint32_t>(snapped[i].inv_w), std::bit_cast<uint32_t>(s.inv_w)) << i;
+  }
+  return inside;
+}
+
 TEST(RasterSnap, LanesMatchScalarOutcodeAndSnapBitForBit) {
   for (const Viewport vp : {Viewport{1920, 1080}, Viewport{16384, 16384}, Viewport{250, 3}}) {
     for (const bool far : {true, false}) {
       const ClipVolume volume(vp, far);
       // Counts that are not multiples of 8 exercise the last, partial batch.
       for (const int n : {0, 1, 7, 8, 9, 1003}) {
-        const std::vector<glm::vec4> p = hard_positions(n, vp);
-        std::vector<unsigned> code(n);
-        std::vector<raster::SnappedVertex> snapped(n);
-        raster::classify_and_snap(p, volume, vp, code.data(), snapped.data());
-        int inside = 0;
-        for (int i = 0; i < n; ++i) {
-          const glm::dvec4 d(p[i]);
-          const unsigned expected = raster::is_finite(d) ? volume.outcode(d) : raster::kClipInvalid;
-          ASSERT_EQ(code[i], expected) << "vertex " << i << " of " << n;
-          if (expected != 0) continue;
-          ++inside;
-          const raster::SnappedVertex s = raster::snap_vertex(d, vp);
-          ASSERT_EQ(snapped[i].x, s.x) << "vertex " << i;
-          ASSERT_EQ(snapped[i].y, s.y) << "vertex " << i;
-          ASSERT_EQ(std::bit_cast<uint32_t>(snapped[i].depth), std::bit_cast<uint32_t>(s.depth)) << i;
-          ASSERT_EQ(std::bit_cast<uint32_t>(snapped[i].inv_w), std::bit_cast<uint32_t>(s.inv_w)) << i;
-        }
+        const int inside = expect_lanes_match_scalar(hard_positions(n, vp), volume, vp);
         if (n == 1003) {
           EXPECT_GT(inside, 200);
         }
       }
+    }
+  }
+}
+
+// A batch whose eight vertices all have w > 0 and |x|, |y| <= 2w skips the double guard-band
+// test (inside there, for grids up to 16384 samples a side): vertices up to that bound, on the
+// near and far planes and beyond them, with w down to 2^-20, still match the scalar outcodes.
+TEST(RasterSnap, BatchesWithinTwiceWMatchScalarOutcodeAndSnap) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<glm::vec4> p;
+  for (int i = 0; i < 2000; ++i) {
+    const float w = i % 13 == 0 ? static_cast<float>(raster::kMinClipW) * (i % 2 == 0 ? 1.0f : 0.5f)
+                                : 0.25f + 3.0f * u(rng);
+    const float ex = i % 4 == 0 ? 1.0f : u(rng), ey = i % 4 == 1 ? 1.0f : u(rng);  // |x| = 2w exactly
+    glm::vec4 v((u(rng) < 0.5f ? -2.0f : 2.0f) * w * ex, (u(rng) < 0.5f ? -2.0f : 2.0f) * w * ey,
+                w * (2.4f * u(rng) - 1.2f), w);
+    if (i % 7 == 0) v.z = -v.w;
+    if (i % 7 == 1) v.z = v.w;
+    p.push_back(v);
+  }
+  for (const Viewport vp : {Viewport{1920, 1080}, Viewport{16384, 16384}, Viewport{250, 3}}) {
+    for (const bool far : {true, false}) {
+      const ClipVolume volume(vp, far);
+      EXPECT_GT(expect_lanes_match_scalar(p, volume, vp), 500);
     }
   }
 }
