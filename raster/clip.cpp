@@ -78,7 +78,9 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
     const D8 iw = D8(1.0) / vw;
     const I8 sx = to_int(((vx * iw * half_x + half_x) + magic) - magic);
     const I8 sy = to_int(((half_y - vy * iw * half_y) + magic) - magic);
-    const F8 sd = to_float((vw - vz) * D8(0.5) * iw), sw = to_float(iw);
+    // inv_w -1 flags a vertex outside some plane (or invalid) in the record itself: setup's batches
+    // read the records anyway, and gather the outcodes only when a flag is set.
+    const F8 sd = to_float((vw - vz) * D8(0.5) * iw), sw = select(code == I8(0), to_float(iw), F8(-1.0f));
     const F8 record[4] = {as_float(sx), as_float(sy), sd, sw};  // SnappedVertex fields
     if (count == 8) {
       code.storeu(reinterpret_cast<int32_t*>(outcode + first));

@@ -71,7 +71,8 @@ bool is_finite(const glm::dvec4& v);
 inline constexpr unsigned kClipInvalid = 1u << 31;
 
 // For each vertex: outcode[i] = volume.outcode(p) (kClipInvalid when !is_finite(p)) and, where
-// that is 0, the snapped vertex snapped[i] = snap_vertex(p, viewport) (elsewhere unspecified).
+// that is 0, the snapped vertex snapped[i] = snap_vertex(p, viewport) (its inv_w > 0 or +0);
+// elsewhere snapped[i].inv_w = -1 and its other fields are unspecified.
 // Eight vertices at a time in double lanes with the scalar functions' operations in their order
 // (-ffp-contract=off), so the results are bit-identical to them.
 void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,

@@ -166,21 +166,36 @@ class DrawSetup {
         load_records3(index, triple);
       else
         for (int k = 0; k < 3; ++k) triple[k] = gather_masked(index, step3 + I8(k), lanes, I8(0));
-      const I8 i0 = triple[0], i1 = triple[1], i2 = triple[2];
-      const M8 valid = lanes & in_range(i0) & in_range(i1) & in_range(i2);
-      const I8 c0 = gather_masked(outcode, i0, valid, I8(0)), c1 = gather_masked(outcode, i1, valid, I8(0)),
-               c2 = gather_masked(outcode, i2, valid, I8(0));
-      const I8 any_out = c0 | c1 | c2, all_out = c0 & c1 & c2;
-      // kClipInvalid is the sign bit.
-      const M8 invalid = andnot(lanes, valid) | (valid & (any_out < I8(0)));
-      const M8 ok = andnot(valid, invalid);
-      const M8 outside = ok & (all_out != I8(0));  // entirely outside one plane
-      const M8 inside = ok & (any_out == I8(0));
-      const M8 clip = andnot(andnot(ok, outside), inside);
-      s_.stats.triangles_invalid += count(invalid);
-      s_.stats.triangles_culled += count(outside);
+      const M8 valid = lanes & in_range(triple[0]) & in_range(triple[1]) & in_range(triple[2]);
+      if (none(valid)) {
+        s_.stats.triangles_invalid += count(lanes);
+        continue;
+      }
+      const I8 i0 = select(valid, triple[0], I8(0)), i1 = select(valid, triple[1], I8(0)),
+               i2 = select(valid, triple[2], I8(0));
+      // The records flag the vertices outside a plane (inv_w = -1, see classify_and_snap): only a
+      // batch with such a vertex gathers their outcodes.
+      SetupRecords records;
+      load_setup_records(screen, i0, i1, i2, records);
+      const I8 flagged = as_int(records.vertex[0][3]) | as_int(records.vertex[1][3]) |
+                         as_int(records.vertex[2][3]);  // sign bit
+      M8 inside = valid, clip = M8::first(0);
+      if (any(valid & (flagged < I8(0)))) [[unlikely]] {
+        const I8 c0 = gather_masked(outcode, i0, valid, I8(0)), c1 = gather_masked(outcode, i1, valid, I8(0)),
+                 c2 = gather_masked(outcode, i2, valid, I8(0));
+        const I8 any_out = c0 | c1 | c2, all_out = c0 & c1 & c2;
+        // kClipInvalid is the sign bit.
+        const M8 invalid = valid & (any_out < I8(0));
+        const M8 ok = andnot(valid, invalid);
+        const M8 outside = ok & (all_out != I8(0));  // entirely outside one plane
+        inside = ok & (any_out == I8(0));
+        clip = andnot(andnot(ok, outside), inside);
+        s_.stats.triangles_invalid += count(invalid);
+        s_.stats.triangles_culled += count(outside);
+      }
+      s_.stats.triangles_invalid += count(andnot(lanes, valid));
       if (none(clip)) {
-        emit(screen, i0, i1, i2, inside);
+        emit(screen, records, i0, i1, i2, inside);
         continue;
       }
       // Clipped triangles' pieces take their place in submission order.
@@ -188,24 +203,25 @@ class DrawSetup {
       for (; clip_bits != 0; clip_bits &= clip_bits - 1) {
         const int lane = __builtin_ctz(clip_bits);
         const unsigned before = (1u << lane) - 1;
-        emit(screen, i0, i1, i2, M8::from_bits(inside_bits & before));
+        emit(screen, records, i0, i1, i2, M8::from_bits(inside_bits & before));
         inside_bits &= ~before;
         clip_and_emit(&draw_.indices[3 * (t0 + lane)]);
       }
-      emit(screen, i0, i1, i2, M8::from_bits(inside_bits));
+      emit(screen, records, i0, i1, i2, M8::from_bits(inside_bits));
     }
     scratch.bin_entries.resize(entries_);
   }
 
  private:
   // Sets up the triangles of `active` and gives the kept ones the frame's next slots and bins.
-  void emit(const SetupVertices& vertices, I8 i0, I8 i1, I8 i2, M8 active) {
+  // records: load_setup_records(vertices, i0, i1, i2).
+  void emit(const SetupVertices& vertices, const SetupRecords& records, I8 i0, I8 i1, I8 i2, M8 active) {
     const int candidates = count(active);
     if (candidates == 0) return;
     if (used_ + candidates > s_.triangles.size()) grow(used_ + candidates);
     RasterTriangle* out = &s_.triangles[used_];
     I8 box[2];
-    const unsigned kept_bits = setup_triangles(vertices, i0, i1, i2, active, setup_,
+    const unsigned kept_bits = setup_triangles(vertices, records, i0, i1, i2, active, setup_,
                                                static_cast<uint32_t>(used_), out,
                                                &s_.planes[used_ * stride_], box);
     const int kept = __builtin_popcount(kept_bits);
@@ -250,8 +266,11 @@ class DrawSetup {
       clipped.push(snap_vertex(poly[i].position, s_.viewport));
       for (int j = 0; j < nv_; ++j) clipped.varyings.push_back(static_cast<float>(poly[i].attribute[j]));
     }
-    emit(clipped.view(nv_, clipped.varyings.data()), I8(0), I8::step() + I8(1), I8::step() + I8(2),
-         M8::first(n - 2));
+    const SetupVertices fan = clipped.view(nv_, clipped.varyings.data());
+    const I8 i1 = min(I8::step() + I8(1), I8(n - 1)), i2 = min(I8::step() + I8(2), I8(n - 1));
+    SetupRecords records;
+    load_setup_records(fan, I8(0), i1, i2, records);
+    emit(fan, records, I8(0), i1, i2, M8::first(n - 2));
   }
 
   // Room for n more bin entries after the entries_ written; returns where the next one goes.

@@ -47,16 +47,14 @@ static_assert(offsetof(RasterTriangle, x_begin) == 24 && offsetof(RasterTriangle
 
 }  // namespace
 
-unsigned setup_triangles(const SetupVertices& v, I8 i0, I8 i1, I8 i2, M8 active,
-                         const SetupDraw& draw, uint32_t first_slot, RasterTriangle* raster,
-                         float* planes, I8 box[2]) {
+unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8 i0, I8 i1, I8 i2,
+                         M8 active, const SetupDraw& draw, uint32_t first_slot,
+                         RasterTriangle* raster, float* planes, I8 box[2]) {
   if (none(active)) return 0;
   i0 = select(active, i0, I8(0)), i1 = select(active, i1, I8(0)), i2 = select(active, i2, I8(0));
-  // Each vertex as one 16-byte record (x, y, depth, 1/w): two 16-byte loads per lane pair cost
-  // less than four gathers of one field each.
-  F8 r0[4], r1[4], r2[4];
-  const float* records = reinterpret_cast<const float*>(v.vertex);
-  gather_records4(records, i0, r0), gather_records4(records, i1, r1), gather_records4(records, i2, r2);
+  const F8* r0 = records.vertex[0];
+  F8 r1[4], r2[4];  // swapped below where the winding is negative
+  for (int f = 0; f < 4; ++f) r1[f] = records.vertex[1][f], r2[f] = records.vertex[2][f];
   const I8 X0 = as_int(r0[0]), Y0 = as_int(r0[1]);
   I8 X1 = as_int(r1[0]), Y1 = as_int(r1[1]), X2 = as_int(r2[0]), Y2 = as_int(r2[1]);
 

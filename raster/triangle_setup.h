@@ -110,17 +110,32 @@ struct SetupDraw {
   bool discard = false;
 };
 
+// A batch's vertex records as setup reads them: vertex[k][f] is field f (x, y, depth, inv_w of
+// SnappedVertex) of vertex k of each lane's triangle. The caller loads them (load_setup_records)
+// and looks at them first: DrawSetup reads classify_and_snap's outside flag in inv_w.
+struct SetupRecords {
+  F8 vertex[3][4];
+};
+// The records of vertices i0, i1, i2 (every lane's index must be a vertex): two 16-byte loads
+// per lane pair cost less than four gathers of one field each.
+inline void load_setup_records(const SetupVertices& v, I8 i0, I8 i1, I8 i2, SetupRecords& r) {
+  const float* records = reinterpret_cast<const float*>(v.vertex);
+  gather_records4(records, i0, r.vertex[0]), gather_records4(records, i1, r.vertex[1]),
+      gather_records4(records, i2, r.vertex[2]);
+}
+
 // Sets up the triangles of the lanes in `active`, whose vertex indices into `vertices` are i0, i1,
-// i2 (index 0 must be a vertex when any lane is active; other lanes' indices are not read). The
-// kept ones (not culled by facing, zero area or an empty sample box) are written in lane order
-// without gaps, straight into the frame's arrays: kept triangle r to raster[r] (with
-// RasterTriangle::slot = first_slot + r) and planes[r * plane_stride]. Returns a bit per lane that
-// was kept, and in box[0], box[1] every lane's sample box as written to RasterTriangle
-// (x_begin | x_end << 16, y_begin | y_end << 16; meaningful in kept lanes), so that binning needs
-// not gather it back. Writes whole 32-byte rows: raster and planes need room for every lane in
-// `active`, and planes kPlaneSlack floats more (a record's last row may run past it).
-unsigned setup_triangles(const SetupVertices& vertices, I8 i0, I8 i1, I8 i2, M8 active,
-                         const SetupDraw& draw, uint32_t first_slot, RasterTriangle* raster,
-                         float* planes, I8 box[2]);
+// i2 and whose records are `records` (load_setup_records of those indices; index 0 must be a
+// vertex when any lane is active; other lanes' indices and records are not used). The kept ones
+// (not culled by facing, zero area or an empty sample box) are written in lane order without gaps,
+// straight into the frame's arrays: kept triangle r to raster[r] (with RasterTriangle::slot =
+// first_slot + r) and planes[r * plane_stride]. Returns a bit per lane that was kept, and in
+// box[0], box[1] every lane's sample box as written to RasterTriangle (x_begin | x_end << 16,
+// y_begin | y_end << 16; meaningful in kept lanes), so that binning needs not gather it back.
+// Writes whole 32-byte rows: raster and planes need room for every lane in `active`, and planes
+// kPlaneSlack floats more (a record's last row may run past it).
+unsigned setup_triangles(const SetupVertices& vertices, const SetupRecords& records, I8 i0, I8 i1,
+                         I8 i2, M8 active, const SetupDraw& draw, uint32_t first_slot,
+                         RasterTriangle* raster, float* planes, I8 box[2]);
 
 }  // namespace specula::raster

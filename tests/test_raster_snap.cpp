@@ -1,6 +1,7 @@
 // classify_and_snap (eight vertices in double lanes) gives bit for bit the outcode and snapped
 // vertex of the scalar ClipVolume::outcode / snap_vertex, which the oracle uses: random clip
-// positions in and around the view volume, on its planes, at the guard band, and NaN/inf.
+// positions in and around the view volume, on its planes, at the guard band, and NaN/inf. A vertex
+// outside a plane is flagged in its record too (inv_w = -1; inside ones have the sign bit clear).
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -54,8 +55,12 @@ int expect_lanes_match_scalar(const std::vector<glm::vec4>& p, const ClipVolume&
     const glm::dvec4 d(p[i]);
     const unsigned expected = raster::is_finite(d) ? volume.outcode(d) : raster::kClipInvalid;
     EXPECT_EQ(code[i], expected) << "vertex " << i << " of " << n;
-    if (expected != 0) continue;
+    if (expected != 0) {
+      EXPECT_EQ(snapped[i].inv_w, -1.0f) << "vertex " << i << " is flagged outside";
+      continue;
+    }
     ++inside;
+    EXPECT_FALSE(std::signbit(snapped[i].inv_w)) << "vertex " << i;
     const raster::SnappedVertex s = raster::snap_vertex(d, vp);
     EXPECT_EQ(snapped[i].x, s.x) << "vertex " << i;
     EXPECT_EQ(snapped[i].y, s.y) << "vertex " << i;
