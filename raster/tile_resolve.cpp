@@ -39,14 +39,16 @@ void resolve_packed_rgba8(const Frame::State& frame, int tile, const Target& tar
     int32_t* out = reinterpret_cast<int32_t*>(first_row + static_cast<std::size_t>(y) * target.row_stride_bytes) + px0;
     const int32_t* slot = w.slot + y * kTileSize;  // 8 samples past the row: padding
     for (int x = 0; x < nx; x += 8) {
-      const M8 covered = I8::loadu(slot + x) != I8(kNoTriangle);
+      // kNoTriangle is the only negative slot: the sign bits are the empty samples.
+      static_assert(kNoTriangle < 0);
+      const I8 slots = I8::loadu(slot + x);
       I8 pixels = background;
-      if (const unsigned bits = covered.bits(); bits != 0) {
+      if (const unsigned bits = ~negative_bits(slots) & 0xffu; bits != 0) {
         const I8 unpack = unpack_index(bits);
         const I8 code = srgb8(permute(F8::loadu(red), unpack)) |
                         (srgb8(permute(F8::loadu(green), unpack)) << 8) |
                         (srgb8(permute(F8::loadu(blue), unpack)) << 16) | opaque;
-        pixels = select(covered, code, background);
+        pixels = select_negative(slots, background, code);
         const int n = std::popcount(bits);
         red += n, green += n, blue += n;
       }
