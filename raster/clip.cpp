@@ -36,9 +36,12 @@ bool is_finite(const glm::dvec4& v) {
 }
 
 void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
-                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped) {
+                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped,
+                       std::span<const float> companion) {
   const int n = static_cast<int>(positions.size());
   if (n == 0) return;
+  const std::size_t companion_per_vertex = companion.size() / static_cast<std::size_t>(n);
+  std::size_t fetched = 0;  // floats of companion prefetched (a cache line is 16)
   const float* p = &positions.data()->x;
   const D8 half_x(128.0 * viewport.width), half_y(128.0 * viewport.height);
   const D8 zero(0.0), magic(6755399441055744.0);  // snap_vertex's round-half-even constant
@@ -49,6 +52,9 @@ void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& v
                                 volume.ky_hi >= 3.0;
   for (int first = 0; first < n; first += 8) {
     const int count = std::min(8, n - first);
+    for (const std::size_t end = companion_per_vertex * static_cast<std::size_t>(first + count);
+         fetched < end; fetched += 16)
+      __builtin_prefetch(companion.data() + fetched);
     // Lanes past the end repeat the last vertex; only `count` lanes are stored.
     F8 position[4];
     if (count == 8)

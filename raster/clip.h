@@ -75,7 +75,11 @@ inline constexpr unsigned kClipInvalid = 1u << 31;
 // elsewhere snapped[i].inv_w = -1 and its other fields are unspecified.
 // Eight vertices at a time in double lanes with the scalar functions' operations in their order
 // (-ffp-contract=off), so the results are bit-identical to them.
+// Also prefetches `companion` (k floats per vertex: the draw's varyings) in step with the
+// vertices: setup reads them next, by gathers that the hardware prefetcher does not follow, and
+// finds them in the cache instead of memory. Reads nothing of it.
 void classify_and_snap(std::span<const glm::vec4> positions, const ClipVolume& volume,
-                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped);
+                       const Viewport& viewport, unsigned* outcode, SnappedVertex* snapped,
+                       std::span<const float> companion = {});
 
 }  // namespace specula::raster

@@ -150,7 +150,8 @@ class DrawSetup {
     scratch.screen.resize(num_vertices);
     scratch.outcode.resize(num_vertices);
     classify_and_snap(draw_.positions, volume_, s_.viewport, scratch.outcode.data(),
-                      scratch.screen.vertex.data());
+                      scratch.screen.vertex.data(),
+                      draw_.varyings.first(static_cast<std::size_t>(nv_) * num_vertices));
     const SetupVertices screen = scratch.screen.view(nv_, draw_.varyings.data());
     const int32_t* outcode = reinterpret_cast<const int32_t*>(scratch.outcode.data());
     // Vertex indices are gathered as int32 (positions.size() < 2^31): an index >= 2^31 reads as

@@ -45,11 +45,14 @@ std::vector<glm::vec4> hard_positions(int count, const Viewport& vp) {
 
 // Runs classify_and_snap on p and checks every vertex against the scalar functions; returns the
 // number of vertices inside every plane.
-int expect_lanes_match_scalar(const std::vector<glm::vec4>& p, const ClipVolume& volume, const Viewport& vp) {
+// With `companion` floats per vertex, classify_and_snap also prefetches an array of them.
+int expect_lanes_match_scalar(const std::vector<glm::vec4>& p, const ClipVolume& volume, const Viewport& vp,
+                              int companion = 0) {
   const int n = static_cast<int>(p.size());
   std::vector<unsigned> code(n);
   std::vector<raster::SnappedVertex> snapped(n);
-  raster::classify_and_snap(p, volume, vp, code.data(), snapped.data());
+  const std::vector<float> floats(static_cast<std::size_t>(companion) * p.size(), 1.0f);
+  raster::classify_and_snap(p, volume, vp, code.data(), snapped.data(), floats);
   int inside = 0;
   for (int i = 0; i < n; ++i) {
     const glm::dvec4 d(p[i]);
@@ -76,7 +79,7 @@ TEST(RasterSnap, LanesMatchScalarOutcodeAndSnapBitForBit) {
       const ClipVolume volume(vp, far);
       // Counts that are not multiples of 8 exercise the last, partial batch.
       for (const int n : {0, 1, 7, 8, 9, 1003}) {
-        const int inside = expect_lanes_match_scalar(hard_positions(n, vp), volume, vp);
+        const int inside = expect_lanes_match_scalar(hard_positions(n, vp), volume, vp, n % 4);
         if (n == 1003) {
           EXPECT_GT(inside, 200);
         }
