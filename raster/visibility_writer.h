@@ -76,8 +76,8 @@ struct VisibilityWriter {
       if (none(pass)) return;
     }
     passed -= to_i8(pass);  // -1 in passing lanes
-    select(pass, z, old).store(&w.depth[i]);
-    select(pass, slot8, I8::load(&w.slot[i])).store(&w.slot[i]);
+    store_masked(&w.depth[i], pass, z);
+    store_masked(&w.slot[i], pass, slot8);
   }
   // The samples of `in` of the 8 at (x, y), dx from dx_at(x), z_row from z_of_row(y).
   void write8(int x, int y, F8 dx, F8 z_row, M8 in) {
