@@ -159,12 +159,9 @@ TEST(Lanes, SelectNegativeOfIntegersAndNegativeBitsReadTheSignBitOnly) {
   const int32_t m[8] = {-1, 0, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(),
                         -(1 << 30), 1, 123456, -7};
   const I8 r = select_negative(I8::loadu(m), I8::step(), I8(-99));
-  unsigned expected_bits = 0;
-  for (int l = 0; l < 8; ++l) {
-    EXPECT_EQ(r[l], m[l] < 0 ? l : -99) << "lane " << l;
-    expected_bits |= (m[l] < 0 ? 1u : 0u) << l;
-  }
-  EXPECT_EQ(negative_bits(I8::loadu(m)), expected_bits);
+  for (int l = 0; l < 8; ++l) EXPECT_EQ(r[l], m[l] < 0 ? l : -99) << "lane " << l;
+  EXPECT_EQ(negative_bits(I8::loadu(m)), 0b10010101u);  // lanes 0, 2, 4 and 7 are negative
+  EXPECT_EQ(negative_bits(I8::loadu(m)), (I8::loadu(m) < I8(0)).bits());
   EXPECT_EQ(negative_bits(I8(0)), 0u);
   EXPECT_EQ(negative_bits(I8(-1)), 0xffu);
 }
