@@ -99,6 +99,8 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
                     TileWorker::State& worker);
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& worker);
+// Starts the fetch of the plane records shade_tile(tile) will read (none if tile is past the last).
+void prefetch_shade_records(const Frame::State& frame, int tile);
 void resolve_tile(const Frame::State& frame, int tile, const Target& target,
                   const TileWorker::State& worker);
 

@@ -75,6 +75,24 @@ void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderC
 
 }  // namespace
 
+// The plane records the shade pass of `tile` reads (the first plane_depth(nv) floats of each binned
+// triangle's): they are scattered over the frame, so their fetches are started together instead of
+// each batch waiting for its own. Triangles with no visible sample are prefetched too (a bin
+// entry is much cheaper to walk than the samples). Every cache line of those floats: one prefetch
+// per 64 bytes from the start and one at the last byte (a 96-byte part, 6 varyings, spans three
+// lines for half of the records).
+void prefetch_shade_records(const Frame::State& frame, int tile) {
+  if (tile >= frame.num_tiles() || frame.bin_empty(tile)) return;
+  const int nv = frame.desc.num_varyings, stride = plane_stride(nv);
+  const float* planes = frame.planes.data();
+  const int last_byte = plane_depth(nv) * static_cast<int>(sizeof(float)) - 1;
+  for (const uint32_t s : frame.bin(tile)) {
+    const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
+    for (int at = 0; at < last_byte; at += 64) __builtin_prefetch(record + at);
+    __builtin_prefetch(record + last_byte);
+  }
+}
+
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& w) {
   if (frame.bin_empty(tile)) return;
@@ -83,22 +101,7 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                  draw_last = frame.slot_draw[frame.bin_last_slot(tile)];
 
   const int nv = frame.desc.num_varyings;
-  const int stride = plane_stride(nv);
-  // The plane records this pass reads (the first plane_depth(nv) floats of each binned triangle's),
-  // prefetched up front so that their fetches overlap instead of each batch waiting for its own
-  // (the records are scattered over the frame). Triangles with no visible sample are prefetched
-  // too; a bin entry is much cheaper to walk than the samples.
-  // Every cache line of those floats: one prefetch per 64 bytes from the start and one at the last
-  // byte (a 96-byte part, 6 varyings, spans three lines for half of the records).
-  {
-    const float* planes = frame.planes.data();
-    const int last_byte = plane_depth(nv) * static_cast<int>(sizeof(float)) - 1;
-    for (const uint32_t s : frame.bin(tile)) {
-      const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
-      for (int at = 0; at < last_byte; at += 64) __builtin_prefetch(record + at);
-      __builtin_prefetch(record + last_byte);
-    }
-  }
+  prefetch_shade_records(frame, tile);  // the first tile's; the others were started earlier
 
   // Visible samples, row-major: `sample` (index in the tile), `slot` and `depth` (its bits),
   // eight samples at a time left-packed by the covered mask (branch-free: a bit loop mispredicts
