@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "raster/pixel_batch.h"
+#include "raster/shade_group.h"
 
 namespace specula::raster {
 
@@ -118,10 +119,11 @@ class TileWorker {
   friend class Frame;
 };
 
-// Type-erased shader calls (one indirect call per batch of 8, not per pixel).
+// Type-erased shader calls: one indirect call per group of samples of a draw in a tile, with
+// shade() inlined into that group's loop (raster/shade_group.h); discard() one call per batch.
 struct ShaderCalls {
   const void* shader = nullptr;
-  void (*shade)(const void* shader, const PixelBatch& batch, F8 rgb[3]) = nullptr;
+  void (*shade_group)(const void* shader, const ShadeGroup& group) = nullptr;
   M8 (*discard)(const void* shader, const PixelBatch& batch) = nullptr;  // null: none
 };
 
@@ -129,8 +131,8 @@ template <class Shader>
 ShaderCalls shader_calls(const Shader& shader) {
   ShaderCalls calls;
   calls.shader = &shader;
-  calls.shade = [](const void* s, const PixelBatch& b, F8 rgb[3]) {
-    static_cast<const Shader*>(s)->shade(b, rgb);
+  calls.shade_group = [](const void* s, const ShadeGroup& group) {
+    shade_group_any(*static_cast<const Shader*>(s), group);
   };
   if constexpr (requires(const Shader& s, const PixelBatch& b) {
                   { s.discard(b) } -> std::same_as<M8>;

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "raster/pixel_batch.h"
-#include "raster/triangle_setup.h"
+#include "raster/plane_layout.h"
 #include "shading/lanes.h"
 
 namespace specula::raster {

@@ -9,7 +9,6 @@
 #include <algorithm>
 
 #include "raster/frame_state.h"
-#include "raster/interpolate.h"
 #include "raster/lane_pack.h"
 #include "shading/lanes.h"
 
@@ -29,47 +28,23 @@ struct ShadeLists {
   int tx0, ty0;  // the tile's first sample
 };
 
-// Batches of eight samples of one draw: interpolate, shade, store the colour. kVaryings >= 0:
-// FrameDesc::num_varyings at compile time.
-template <int kVaryings>
+// Each draw's group through the shader's loop (shade_group.h): one call per group.
 void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderCalls& shader,
                   TileWorker::State& w) {
-  const int nv = frame.desc.num_varyings;
-  const float ssaa = static_cast<float>(frame.desc.ssaa);
-  const bool derivatives = frame.desc.needs_derivatives;
-  const float* planes = frame.planes.data();
-  PixelBatch& batch = w.batch;
-  alignas(32) float rgb_lanes[3][8];
+  static_assert(kTileSize == 64, "shade_group.h: sample index = 64 * row + column");
+  ShadeGroup group;
+  group.planes = frame.planes.data();
+  group.num_varyings = frame.desc.num_varyings;
+  group.derivatives = frame.desc.needs_derivatives;
+  group.ssaa = static_cast<float>(frame.desc.ssaa);
+  group.sample = in.sample, group.slot = in.slot, group.depth = in.depth, group.dest = in.dest;
+  group.tx0 = in.tx0, group.ty0 = in.ty0;
+  for (int c = 0; c < 3; ++c) group.color[c] = w.color[c];
   for (uint32_t g = 0; g + 1 < in.group_start.size(); ++g) {
-    const int begin = static_cast<int>(in.group_start[g]), end = static_cast<int>(in.group_start[g + 1]);
-    if (begin == end) continue;
-    batch.draw = frame.draws[in.draw_first + g].draw_id;
-    for (int i = begin; i < end; i += 8) {
-      const int n = std::min(8, end - i);
-      // Lanes past the group's end repeat lane 0 (a valid sample; their colour is not stored).
-      const M8 lanes = M8::first(n);
-      const I8 at = select(lanes, I8::loadu(in.sample + i), I8(in.sample[i]));
-      const I8 triangle = select(lanes, I8::loadu(in.slot + i), I8(in.slot[i]));
-      const I8 x = (at & I8(kTileSize - 1)) + I8(in.tx0);
-      static_assert(kTileSize == 64, "sample index = 64 * row + column");
-      const I8 y = srl(at, 6) + I8(in.ty0);
-      const F8 depth = as_float(select(lanes, I8::loadu(in.depth + i), I8(in.depth[i])));
-      interpolate_visible<kVaryings>(planes, nv, derivatives, ssaa, triangle, x, y, depth, batch);
-      batch.mask = lanes;
-      F8 rgb[3];
-      shader.shade(shader.shader, batch, rgb);
-      // Entries i.. (the unsorted list: lanes past n land in the list's padding or are overwritten
-      // by the next batch), or eight neighbours: one store per channel.
-      const int32_t* d = in.dest ? in.dest + i : nullptr;
-      if (!d || (n == 8 && d[7] - d[0] == 7)) {
-        const int first = d ? d[0] : i;
-        for (int c = 0; c < 3; ++c) rgb[c].storeu(&w.color[c][first]);
-      } else {
-        for (int c = 0; c < 3; ++c) rgb[c].store(rgb_lanes[c]);
-        for (int k = 0; k < n; ++k)
-          for (int c = 0; c < 3; ++c) w.color[c][d[k]] = rgb_lanes[c][k];
-      }
-    }
+    group.begin = static_cast<int>(in.group_start[g]), group.end = static_cast<int>(in.group_start[g + 1]);
+    if (group.begin == group.end) continue;
+    group.draw = frame.draws[in.draw_first + g].draw_id;
+    shader.shade_group(shader.shader, group);
   }
 }
 
@@ -100,8 +75,11 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   const uint32_t draw_first = frame.slot_draw[frame.bin_first_slot(tile)],
                  draw_last = frame.slot_draw[frame.bin_last_slot(tile)];
 
-  const int nv = frame.desc.num_varyings;
-  prefetch_shade_records(frame, tile);  // the first tile's; the others were started earlier
+  // Again, though the tile loop prefetched these records one tile ahead: by now the resolve and
+  // the raster pass have pushed many out of L1 into L2, and this brings them back before the
+  // batches need them. Dropping it (doing the first tile's in the loop instead) measured 3-7 %
+  // slower a frame at 10x10 with 3 attributes (bench_ab.sh, 2026-12-20).
+  prefetch_shade_records(frame, tile);
 
   // Visible samples, row-major: `sample` (index in the tile), `slot` and `depth` (its bits),
   // eight samples at a time left-packed by the covered mask (branch-free: a bit loop mispredicts
@@ -158,14 +136,7 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
 
-  const ShadeLists lists{sample, slot, depth, dest, group_start, draw_first, tx0, ty0};
-  switch (nv) {  // the common varying counts with their loops unrolled (pipeline.cpp: 3, 7; 6, 10)
-    case 3: shade_groups<3>(frame, lists, shader, w); break;
-    case 6: shade_groups<6>(frame, lists, shader, w); break;
-    case 7: shade_groups<7>(frame, lists, shader, w); break;
-    case 10: shade_groups<10>(frame, lists, shader, w); break;
-    default: shade_groups<-1>(frame, lists, shader, w); break;
-  }
+  shade_groups(frame, {sample, slot, depth, dest, group_start, draw_first, tx0, ty0}, shader, w);
   w.stats.samples_shaded += static_cast<uint64_t>(num_visible);
 }
 
