@@ -238,7 +238,7 @@ class DrawSetup {
   void grow(std::size_t need) {
     need = std::max(need, 2 * s_.triangles.size());
     resize_on_huge_pages(s_.triangles, need);
-    resize_on_huge_pages(s_.planes, need * stride_ + kPlaneSlack);
+    resize_on_huge_pages(s_.planes, need * stride_);
     s_.slot_draw.resize(need);
   }
 
@@ -439,7 +439,7 @@ void Frame::prepare() {
     for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
     s.slot_draw.resize(total);
     resize_on_huge_pages(s.triangles, total);
-    resize_on_huge_pages(s.planes, total * stride + kPlaneSlack);
+    resize_on_huge_pages(s.planes, total * stride);
   }
   for (const DrawInput& draw : s.pending) {
     s.draws.push_back({draw.draw_id, draw.needs_discard});

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "raster/aligned_allocator.h"
 #include "raster/default_init_allocator.h"
 
 #include "raster/depth_bound.h"
@@ -54,7 +55,8 @@ struct Frame::State {
   // Set-up triangles by slot: the kept ones in submission order (clipped pieces in place of their
   // triangle); culled triangles take no slot.
   UninitializedVector<uint32_t> slot_draw;  // draw index per slot
-  UninitializedVector<float> planes;  // plane_stride(num_varyings) floats per slot
+  // plane_stride(num_varyings) floats per slot (plane_layout.h), 64-byte aligned.
+  std::vector<float, DefaultInitAllocator<float, AlignedAllocator<float, kPlaneRecordAlignment>>> planes;
   UninitializedVector<RasterTriangle> triangles;  // by slot
   // Per tile (row-major): the slots of the triangles that touch it, in submission order (4 bytes
   // an entry: appending 64-byte copies to ~500 bins missed the cache on nearly every append).

@@ -12,7 +12,7 @@
 namespace specula::raster {
 
 // Plane floats [0, count) of eight lanes' triangles, one F8 per float of a plane record (stride
-// floats): broadcast when every lane has the same triangle (big triangles), else each lane's record
+// floats, a multiple of 8 >= count): broadcast when every lane has the same triangle (big triangles), else each lane's record
 // read with plain loads and transposed eight floats at a time — a gather per float costs about
 // four times as much. Same values either way, so the results are identical. kCount >= 0 fixes
 // count at compile time (the loops unroll).
@@ -31,22 +31,16 @@ inline void fetch_planes(const float* planes, int stride, int count, I8 slot,
   for (int k = 0; k < 8; ++k) record[k] = planes + static_cast<std::size_t>(slots[k]) * stride;
   for (int first = 0; first < count; first += 8) {
     F8* block = out + first;
-    // Eight floats from `first` when the record has them (floats past `count` are read and
-    // ignored), else a masked read that stays inside the record.
-    const int inside = stride - first;
-    if (inside >= 8) {
-      for (int k = 0; k < 8; ++k) block[k] = F8::loadu(record[k] + first);
-    } else {
-      const M8 m = M8::first(inside);
-      for (int k = 0; k < 8; ++k) block[k] = load_masked(record[k] + first, m);
-    }
+    // Eight floats from `first`: records are whole rows of eight (plane_layout.h); floats past
+    // `count` are read and ignored.
+    for (int k = 0; k < 8; ++k) block[k] = F8::loadu(record[k] + first);
     transpose8(block);
   }
 }
 
 namespace detail {
-// Everything but depth (see interpolate() and interpolate_visible()); `plane` holds at least the
-// first plane_depth(num_varyings) floats of each lane's record. kVaryings >= 0 fixes
+// Everything but depth (see interpolate_visible()); `plane` holds the first
+// plane_fields(num_varyings) floats of each lane's record. kVaryings >= 0 fixes
 // num_varyings at compile time.
 template <int kVaryings = -1>
 inline void interpolate_attributes(const F8* plane, int num_varyings, bool derivatives, float ssaa,
@@ -75,30 +69,17 @@ inline void interpolate_attributes(const F8* plane, int num_varyings, bool deriv
 }
 }  // namespace detail
 
-// planes: the frame's plane array; slot: triangle per lane (valid in every lane); x, y: samples.
-// Depth from the triangles' depth planes.
-inline void interpolate(const float* planes, int num_varyings, bool derivatives, float ssaa,
-                        I8 slot, I8 x, I8 y, PixelBatch& batch) {
-  const int stride = plane_stride(num_varyings);
-  F8 plane[(plane_stride(kMaxVaryings) + 7) / 8 * 8];
-  fetch_planes(planes, stride, stride, slot, plane);
-  const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
-  const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
-  const int at = plane_depth(num_varyings);
-  batch.depth = fma(plane[at + 1], dx, fma(plane[at + 2], dy, plane[at]));
-  detail::interpolate_attributes(plane, num_varyings, derivatives, ssaa, x, y, dx, dy, batch);
-}
-
-// The same for samples whose depth is known (the visibility buffer's: the depth the raster pass
-// evaluated from the same plane and wrote): the depth plane is not fetched. kVaryings >= 0 fixes
-// num_varyings at compile time (for the common counts: the loops unroll).
+// Attributes of eight samples whose depth is known (the visibility buffer's, or the depth the
+// raster pass just evaluated): planes is the frame's plane array, slot the triangle per lane
+// (valid in every lane), x, y samples. kVaryings >= 0 fixes num_varyings at compile time (for the
+// common counts: the loops unroll).
 template <int kVaryings = -1>
 inline void interpolate_visible(const float* planes, int num_varyings, bool derivatives, float ssaa,
                                 I8 slot, I8 x, I8 y, F8 depth, PixelBatch& batch) {
   if constexpr (kVaryings >= 0) num_varyings = kVaryings;
-  constexpr int kCount = kVaryings >= 0 ? plane_depth(kVaryings) : -1;
+  constexpr int kCount = kVaryings >= 0 ? plane_fields(kVaryings) : -1;
   F8 plane[(plane_stride(kVaryings >= 0 ? kVaryings : kMaxVaryings) + 7) / 8 * 8];
-  fetch_planes<kCount>(planes, plane_stride(num_varyings), plane_depth(num_varyings), slot, plane);
+  fetch_planes<kCount>(planes, plane_stride(num_varyings), plane_fields(num_varyings), slot, plane);
   const F8 dx = (to_float(x) + F8(0.5f)) - plane[kPlaneX0];
   const F8 dy = (to_float(y) + F8(0.5f)) - plane[kPlaneY0];
   batch.depth = depth;

@@ -50,21 +50,22 @@ void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderC
 
 }  // namespace
 
-// The plane records the shade pass of `tile` reads (the first plane_depth(nv) floats of each binned
-// triangle's): they are scattered over the frame, so their fetches are started together instead of
-// each batch waiting for its own. Triangles with no visible sample are prefetched too (a bin
-// entry is much cheaper to walk than the samples). Every cache line of those floats: one prefetch
-// per 64 bytes from the start and one at the last byte (a 96-byte part, 6 varyings, spans three
-// lines for half of the records).
+// The plane records the shade pass of `tile` reads (the first plane_fields(nv) floats of each
+// binned triangle's): they are scattered over the frame, so their fetches are started together
+// instead of each batch waiting for its own. Triangles with no visible sample are prefetched too
+// (a bin entry is much cheaper to walk than the samples). Every cache line of those floats: one
+// with 3 varyings (a 64-byte record on a 64-byte line), two for 6 (96 bytes from a 32-byte
+// boundary).
 void prefetch_shade_records(const Frame::State& frame, int tile) {
   if (tile >= frame.num_tiles() || frame.bin_empty(tile)) return;
   const int nv = frame.desc.num_varyings, stride = plane_stride(nv);
   const float* planes = frame.planes.data();
-  const int last_byte = plane_depth(nv) * static_cast<int>(sizeof(float)) - 1;
+  const std::uintptr_t bytes = static_cast<std::uintptr_t>(plane_fields(nv)) * sizeof(float);
+  constexpr std::uintptr_t kLine = 64;
   for (const uint32_t s : frame.bin(tile)) {
-    const char* record = reinterpret_cast<const char*>(planes + static_cast<std::size_t>(s) * stride);
-    for (int at = 0; at < last_byte; at += 64) __builtin_prefetch(record + at);
-    __builtin_prefetch(record + last_byte);
+    const auto record = reinterpret_cast<std::uintptr_t>(planes + static_cast<std::size_t>(s) * stride);
+    for (std::uintptr_t line = record & ~(kLine - 1); line < record + bytes; line += kLine)
+      __builtin_prefetch(reinterpret_cast<const void*>(line));
   }
 }
 

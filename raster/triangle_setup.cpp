@@ -128,15 +128,11 @@ unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8
     }
   }
 
-  // Plane records (layout in triangle_setup.h), written eight floats at a time; the last chunk of
-  // a record runs up to 7 floats past its end, into the next record (written after it: chunks go
-  // last first) or the slack after the array (kPlaneSlack).
-  const int nv = v.num_varyings, stride = plane_stride(nv);
-  F8 field[plane_stride(kMaxVaryings) + 7];
+  // Plane records (plane_layout.h), written eight floats at a time.
+  const int nv = v.num_varyings, fields = plane_fields(nv), stride = plane_stride(nv);
+  F8 field[plane_stride(kMaxVaryings)];
   field[kPlaneX0] = to_float(X0) * F8(kInvOne), field[kPlaneY0] = to_float(Y0) * F8(kInvOne);
   field[kPlaneFront] = select(front, F8(1.0f), F8(0.0f));
-  F8* depth = &field[plane_depth(nv)];
-  depth[0] = d0, depth[1] = zx, depth[2] = zy;
   field[kPlaneInvW] = q0, field[kPlaneInvW + 1] = qx, field[kPlaneInvW + 2] = qy;
   // a/w planes, one varying at a time.
   for (int j = 0; j < nv; ++j) {
@@ -148,9 +144,8 @@ unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8
     f[0] = to_float(f0);
     plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, f[1], f[2]);
   }
-  for (int k = 0; k < 7; ++k) field[stride + k] = F8::zero();  // the last chunk's tail
-  const int chunks = (stride + 7) / 8;
-  for (int c = chunks - 1; c >= 0; --c)
+  for (int k = fields; k < stride; ++k) field[k] = F8::zero();  // the last row's padding
+  for (int c = 0; c < stride / 8; ++c)
     store_rows(&field[8 * c], keep_bits, planes + 8 * c, static_cast<std::size_t>(stride));
   return keep_bits;
 }

@@ -122,8 +122,7 @@ inline void load_setup_records(const SetupVertices& v, I8 i0, I8 i1, I8 i2, Setu
 // first_slot + r) and planes[r * plane_stride]. Returns a bit per lane that was kept, and in
 // box[0], box[1] every lane's sample box as written to RasterTriangle (x_begin | x_end << 16,
 // y_begin | y_end << 16; meaningful in kept lanes), so that binning needs not gather it back.
-// Writes whole 32-byte rows: raster and planes need room for every lane in `active`, and planes
-// kPlaneSlack floats more (a record's last row may run past it).
+// Writes whole 32-byte rows: raster and planes need room for every lane in `active`.
 unsigned setup_triangles(const SetupVertices& vertices, const SetupRecords& records, I8 i0, I8 i1,
                          I8 i2, M8 active, const SetupDraw& draw, uint32_t first_slot,
                          RasterTriangle* raster, float* planes, I8 box[2]);

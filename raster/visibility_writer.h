@@ -68,8 +68,9 @@ struct VisibilityWriter {
     // branch on it mispredicts more than the stores below cost.
     if constexpr (kDiscard) {
       if (none(pass)) return;
-      interpolate(frame.planes.data(), frame.desc.num_varyings, frame.desc.needs_derivatives,
-                  static_cast<float>(frame.desc.ssaa), slot8, I8(x) + I8::step(), I8(y), w.batch);
+      interpolate_visible(frame.planes.data(), frame.desc.num_varyings, frame.desc.needs_derivatives,
+                          static_cast<float>(frame.desc.ssaa), slot8, I8(x) + I8::step(), I8(y), z,
+                          w.batch);
       w.batch.mask = pass;
       w.batch.draw = frame.draws[t.draw].draw_id;
       pass = andnot(pass, shader.discard(shader.shader, w.batch));
