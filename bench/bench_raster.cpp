@@ -4,7 +4,10 @@
 //   BM_DepthOnly/S   setup + binning + rasterization with the reversed-Z depth test (no shader)
 //   BM_Attributes3/S the whole frame with three perspective-correct varyings written as colour
 //                    (setup, raster, shading in batches of 8, resolve to RGBA8 sRGB)
-// Counters: Mtri/s (triangles submitted per second) and Gpix/s (covered pixels per second).
+// Counters: Mtri/s (triangles submitted per second) and Gpix/s (covered pixels per second);
+// BM_Attributes3 also each stage's share and ms per frame (setup, raster, shade, resolve: a
+// change to one stage shows in its own counter, which the machine's drift moves much less
+// than it moves a whole frame's time).
 // Peer: Intel Masked Software Occlusion Culling, depth-only, AVX2, one thread: ~16 Mtri/s at
 // 10x10 px. Targets: depth-only >= 10 Mtri/s at 10x10 and >= 4 Gpix/s at the larger sizes; three
 // attributes >= 6 Mtri/s at 10x10.
@@ -76,6 +79,18 @@ DrawInput draw_of(const Scene& s) {
   return d;
 }
 
+// One frame before the timed ones: its prepare() allocates the frame's arrays and faults their
+// pages in, which a render loop (Frame::reset keeps the allocations) pays once, not per frame.
+// Short runs (bench_ab.sh's 0.2 s) would otherwise spread that over a dozen frames.
+template <class Render>
+void warm_up(Frame& frame, const Scene& s, Render render, TileWorker& worker) {
+  frame.reset();
+  frame.add_draw(draw_of(s));
+  frame.prepare();
+  render();
+  worker.reset_stats();
+}
+
 void BM_DepthOnly(benchmark::State& state) {
   const Scene s = make_scene(static_cast<int>(state.range(0)));
   FrameDesc desc;
@@ -84,6 +99,7 @@ void BM_DepthOnly(benchmark::State& state) {
   ScopedFlushDenormals ftz;
   double setup = 0;
   Frame frame(desc);
+  warm_up(frame, s, [&] { frame.rasterize_tiles(0, frame.num_tiles(), worker); }, worker);
   for (auto _ : state) {
     frame.reset();
     frame.add_draw(draw_of(s));
@@ -103,12 +119,16 @@ void BM_Attributes3(benchmark::State& state) {
   const Target target{Target::Format::rgba8_srgb, image.data(), kWidth * 4};
   TileWorker worker;
   ScopedFlushDenormals ftz;
+  double setup = 0;
   Frame frame(desc);
+  warm_up(frame, s, [&] { frame.render_tiles(ColourShader{}, target, 0, frame.num_tiles(), worker); },
+          worker);
   for (auto _ : state) {
     frame.reset();
     frame.add_draw(draw_of(s));
     frame.prepare();
     frame.render_tiles(ColourShader{}, target, 0, frame.num_tiles(), worker);
+    setup += frame.stats().setup_seconds;
   }
   set_counters(state, s);
   const FrameStats& st = worker.stats();
@@ -116,6 +136,11 @@ void BM_Attributes3(benchmark::State& state) {
   state.counters["raster%"] = 100 * st.raster_seconds / total;
   state.counters["shade%"] = 100 * st.shade_seconds / total;
   state.counters["resolve%"] = 100 * st.resolve_seconds / total;
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["setup_ms"] = 1e3 * setup / frames;
+  state.counters["raster_ms"] = 1e3 * st.raster_seconds / frames;
+  state.counters["shade_ms"] = 1e3 * st.shade_seconds / frames;
+  state.counters["resolve_ms"] = 1e3 * st.resolve_seconds / frames;
 }
 
 BENCHMARK(BM_DepthOnly)->Arg(10)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);

@@ -463,6 +463,10 @@ void Frame::render_tiles_erased(const ShaderCalls& shader, const Target& target,
   for (int tile = first; tile < last; ++tile) {
     const auto t0 = std::chrono::steady_clock::now();
     rasterize_tile(s, tile, shader, w);
+    // The next tile's triangle records, fetched during this tile's shade and resolve passes
+    // (10x10 with 3 attributes: raster pass 6.8 -> 6.3 ms, ~2-3 % a frame; issued before the
+    // resolve with the plane records instead, the burst slowed the resolve as much).
+    if (tile + 1 < last) prefetch_raster_records(s, tile + 1);
     const auto t1 = std::chrono::steady_clock::now();
     shade_tile(s, tile, shader, w);
     const auto t2 = std::chrono::steady_clock::now();

@@ -103,6 +103,9 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& worker);
 // Starts the fetch of the plane records shade_tile(tile) will read (none if tile is past the last).
 void prefetch_shade_records(const Frame::State& frame, int tile);
+// Starts the fetch of the triangle records rasterize_tile(tile) will read (none past the last
+// tile); the tile loop issues it one tile ahead.
+void prefetch_raster_records(const Frame::State& frame, int tile);
 void resolve_tile(const Frame::State& frame, int tile, const Target& target,
                   const TileWorker::State& worker);
 

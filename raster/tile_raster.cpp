@@ -319,6 +319,15 @@ template <bool kDiscard>
 
 }  // namespace
 
+// The raster pass's in-loop prefetch (32 records ahead) hides little of a record's latency when
+// the bin's records are scattered over a frame larger than the TLB covers: started a whole shade
+// and resolve pass earlier, they are in the cache when the pass reaches them.
+void prefetch_raster_records(const Frame::State& frame, int tile) {
+  if (tile >= frame.num_tiles()) return;
+  const RasterTriangle* triangles = frame.triangles.data();
+  for (const uint32_t s : frame.bin(tile)) __builtin_prefetch(&triangles[s]);
+}
+
 void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                     TileWorker::State& w) {
   const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
