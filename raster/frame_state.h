@@ -31,7 +31,7 @@ struct ScreenVertices {
   void push(const SnappedVertex& s) { vertex.push_back(s); }
   void resize(std::size_t n) { vertex.resize(n); }
   SetupVertices view(int num_varyings, const float* vary) const {
-    return {vertex.data(), vary, num_varyings};
+    return {vertex.data(), vary, num_varyings, vertex.size()};
   }
 };
 

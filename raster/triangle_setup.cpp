@@ -1,7 +1,9 @@
 // Eight-wide triangle setup (see triangle_setup.h for sources and formats).
 #include "raster/triangle_setup.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 namespace specula::raster {
 
@@ -134,15 +136,34 @@ unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8
   field[kPlaneX0] = to_float(X0) * F8(kInvOne), field[kPlaneY0] = to_float(Y0) * F8(kInvOne);
   field[kPlaneFront] = select(front, F8(1.0f), F8(0.0f));
   field[kPlaneInvW] = q0, field[kPlaneInvW + 1] = qx, field[kPlaneInvW + 2] = qy;
-  // a/w planes, one varying at a time.
-  for (int j = 0; j < nv; ++j) {
-    const I8 jj(j), n(nv);
-    const F8 a0 = gather(v.varyings, i0 * n + jj), a1 = gather(v.varyings, i1 * n + jj),
-             a2 = gather(v.varyings, i2 * n + jj);
-    const D8 f0 = D8(a0) * D8(q0), f1 = D8(a1) * D8(q1), f2 = D8(a2) * D8(q2);
-    F8* f = &field[kPlaneVaryings + 3 * j];
-    f[0] = to_float(f0);
-    plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, f[1], f[2]);
+  // a/w planes. The vertices' varyings four at a time: a 16-byte read per lane and vertex and a
+  // transpose (a gather per varying and vertex cost ~12 cycles each, a third of setup), where
+  // the read stays inside the varyings (floats past the chunk's last varying are read and
+  // ignored); the draw's last vertices take gathers.
+  const I8 largest = max(max(i0, i1), i2);  // inactive lanes hold index 0
+  const int64_t num_floats = static_cast<int64_t>(v.num_vertices) * nv;
+  for (int c = 0; c < nv; c += 4) {
+    // Lanes whose four floats from varying c end inside the array: index <= last_row.
+    const int64_t last_row = nv == 0 ? -1 : (num_floats - c - 4) / nv;
+    F8 a[3][4];
+    if (last_row >= 0 && all(largest <= I8(static_cast<int32_t>(std::min<int64_t>(last_row, INT32_MAX))))) {
+      gather_records4(v.varyings + c, i0, a[0], nv);
+      gather_records4(v.varyings + c, i1, a[1], nv);
+      gather_records4(v.varyings + c, i2, a[2], nv);
+    } else {
+      const I8 n(nv);
+      for (int j = c; j < std::min(c + 4, nv); ++j) {
+        const I8 jj(j);
+        a[0][j - c] = gather(v.varyings, i0 * n + jj), a[1][j - c] = gather(v.varyings, i1 * n + jj),
+                 a[2][j - c] = gather(v.varyings, i2 * n + jj);
+      }
+    }
+    for (int j = c; j < std::min(c + 4, nv); ++j) {
+      const D8 f0 = D8(a[0][j - c]) * D8(q0), f1 = D8(a[1][j - c]) * D8(q1), f2 = D8(a[2][j - c]) * D8(q2);
+      F8* f = &field[kPlaneVaryings + 3 * j];
+      f[0] = to_float(f0);
+      plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det, f[1], f[2]);
+    }
   }
   for (int k = fields; k < stride; ++k) field[k] = F8::zero();  // the last row's padding
   for (int c = 0; c < stride / 8; ++c)

@@ -16,6 +16,7 @@
 // fails).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "raster/frame.h"
@@ -90,6 +91,7 @@ struct SetupVertices {
   const SnappedVertex* vertex = nullptr;  // snapped position (24.8), reversed-Z depth, 1/w
   const float* varyings = nullptr;  // num_varyings per vertex (not divided by w)
   int num_varyings = 0;
+  std::size_t num_vertices = 0;  // vertex[] and varyings[] hold this many vertices
 };
 
 struct SetupDraw {

@@ -236,11 +236,13 @@ inline void load_records4(const float* p, F8 out[4]) {
   lanes_detail::records4_to_fields(two_records(p, p + 16), two_records(p + 4, p + 20),
                                    two_records(p + 8, p + 24), two_records(p + 12, p + 28), out);
 }
-inline void gather_records4(const float* base, I8 idx, F8 out[4]) {
+// stride: floats from one record to the next (4: packed; 3: the first four floats of 3-float
+// records, reading one float past each).
+inline void gather_records4(const float* base, I8 idx, F8 out[4], std::ptrdiff_t stride = 4) {
   using lanes_detail::two_records;
   alignas(32) int32_t i[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx.v);
-  auto at = [&](int k) { return base + 4 * static_cast<std::ptrdiff_t>(i[k]); };
+  auto at = [&](int k) { return base + stride * static_cast<std::ptrdiff_t>(i[k]); };
   lanes_detail::records4_to_fields(two_records(at(0), at(4)), two_records(at(1), at(5)),
                                    two_records(at(2), at(6)), two_records(at(3), at(7)), out);
 }

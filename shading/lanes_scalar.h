@@ -242,9 +242,11 @@ inline void transpose8(F8 m[8]) {
 // Records of four 32-bit fields (vec4-like structs), eight at a time: out[f] lane k = field f of
 // record k. load_records4 reads records p[0..7] in a row, gather_records4 record idx[k] of base
 // (idx >= 0); store_records4 is the inverse of load_records4 (record k = in[0..3] lane k).
-inline void gather_records4(const float* base, I8 idx, F8 out[4]) {
+// stride: floats from one record to the next (4: packed; 3: the first four floats of 3-float
+// records, reading one float past each).
+inline void gather_records4(const float* base, I8 idx, F8 out[4], std::ptrdiff_t stride = 4) {
   for (int k = 0; k < 8; ++k)
-    for (int f = 0; f < 4; ++f) out[f].v[k] = base[4 * static_cast<std::ptrdiff_t>(idx.v[k]) + f];
+    for (int f = 0; f < 4; ++f) out[f].v[k] = base[stride * static_cast<std::ptrdiff_t>(idx.v[k]) + f];
 }
 inline void load_records4(const float* p, F8 out[4]) {
   for (int k = 0; k < 8; ++k)

@@ -285,7 +285,12 @@ TEST(Lanes, RecordsOfFourAndThreeFieldsLoadGatherAndStore) {
   gather_records4(table.data(), I8::loadu(order), f);
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < 4; ++j) EXPECT_EQ(f[j][k], table[4 * order[k] + j]) << "lane " << k << " field " << j;
+  // Records of 3 floats (a vertex's varyings): four floats from each record's start.
+  gather_records4(table.data() + 1, I8::loadu(order), f, 3);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(f[j][k], table[1 + 3 * order[k] + j]) << "lane " << k << " field " << j;
   float out[32];
+  gather_records4(table.data(), I8::loadu(order), f);
   store_records4(out, f);
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < 4; ++j) EXPECT_EQ(out[4 * k + j], table[4 * order[k] + j]) << "record " << k;
