@@ -488,7 +488,7 @@ void Frame::rasterize_tiles(int first, int last, TileWorker& worker) const {
   last = std::min(last, s.num_tiles());
   const ShaderCalls none;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int tile = first; tile < last; ++tile) rasterize_tile(s, tile, none, w);
+  for (int tile = first; tile < last; ++tile) rasterize_tile(s, tile, none, w, /*depth_only=*/true);
   w.stats.raster_seconds += seconds_since(t0);
 }
 

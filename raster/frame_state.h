@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -17,7 +18,10 @@
 namespace specula::raster {
 
 inline constexpr int kTileSamples = kTileSize * kTileSize;
-inline constexpr int32_t kNoTriangle = -1;  // visibility buffer: nothing covers the sample
+// Visibility buffer: the depth of a sample nothing covers (the clear value; every drawn sample's
+// depth is finite, NaN never passes the test). Coverage is read from depth, so the slots need no
+// clear: a sample's slot is meaningful only where its depth is not kNoDepth.
+inline constexpr float kNoDepth = -std::numeric_limits<float>::infinity();
 
 struct DrawRecord {
   uint32_t draw_id = 0;  // PixelBatch::draw
@@ -79,8 +83,10 @@ struct Frame::State {
 // Per-thread tile buffers; sized so that one tile's state stays in L2.
 struct TileWorker::State {
   // Visibility buffer, row-major 64 x 64 samples, +8 so an 8-wide access at a row end stays inside.
-  alignas(64) float depth[kTileSamples + 8];   // reversed-Z; -inf where nothing was drawn
-  alignas(64) int32_t slot[kTileSamples + 8];  // triangle slot, kNoTriangle where empty
+  alignas(64) float depth[kTileSamples + 8];   // reversed-Z; kNoDepth where nothing was drawn
+  // Triangle slot where depth is not kNoDepth (elsewhere whatever an earlier tile left; zeroed
+  // once so that the shade pass's 8-wide reads see initialised values).
+  alignas(64) int32_t slot[kTileSamples + 8] = {};
   // Per 8x8 block (row-major, 8 x 8 blocks), a lower bound of its depths (depth_bound.h); -inf
   // after the clear. +8 so an 8-wide load at any block of a block row stays inside.
   alignas(32) float depth_bound[kBoundBlocks + 8];
@@ -97,8 +103,9 @@ struct TileWorker::State {
 };
 
 // The three per-tile passes (tile_raster.cpp, tile_shade.cpp, tile_resolve.cpp).
+// depth_only: the depth buffer alone is written (the slots are left as they were).
 void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
-                    TileWorker::State& worker);
+                    TileWorker::State& worker, bool depth_only = false);
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& worker);
 // Starts the fetch of the plane records shade_tile(tile) will read (none if tile is past the last).

@@ -52,10 +52,10 @@ inline EdgeLanes edge_lanes(I8 vertices, int32_t X, int32_t Y) {
 
 // Draws small triangle t (vertices: vertex_lanes(t)) into the tile's part `box` of its sample box;
 // returns its depth-test passes per lane.
-template <bool kDiscard>
+template <RasterWrites kWrites>
 [[gnu::always_inline]] inline I8 draw_small_triangle(const Frame::State& frame, const RasterTriangle& t, I8 vertices,
                        const TriangleInTile& box, const ShaderCalls& shader, TileWorker::State& w) {
-  VisibilityWriter<kDiscard> out(frame, t, shader, w, box);
+  VisibilityWriter<kWrites> out(frame, t, shader, w, box);
   const int tx0 = box.tx0, ty0 = box.ty0, tx1 = box.tx1;
   const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
   const F8 zx = out.zx, zy = out.zy, z0 = out.z0;

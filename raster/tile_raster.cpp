@@ -56,11 +56,12 @@ struct TileBounds {
 
 // Draws medium triangle t (vertex box side <= kBlock8x8MaxExtent) into the tile's part `box` of
 // its sample box; returns its depth-test passes per lane.
-template <bool kDiscard>
+template <RasterWrites kWrites>
 [[gnu::noinline]] I8 draw_block8x8_triangle(const Frame::State& frame, const RasterTriangle& t,
                           const TriangleInTile& box, const ShaderCalls& shader,
                           TileWorker::State& w) {
-  VisibilityWriter<kDiscard> out(frame, t, shader, w, box);
+  VisibilityWriter<kWrites> out(frame, t, shader, w, box);
+  constexpr bool kDiscard = decltype(out)::kDiscard;
   const int tx0 = box.tx0, ty0 = box.ty0;
   const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
   const F8 zx = out.zx, zy = out.zy, z0 = out.z0;
@@ -195,10 +196,11 @@ template <bool kDiscard>
 
 // Draws large triangle t by the span walk into the tile's part `box` of its sample box; returns
 // its depth-test passes per lane.
-template <bool kDiscard>
+template <RasterWrites kWrites>
 [[gnu::noinline]] I8 draw_span_triangle(const Frame::State& frame, const RasterTriangle& t, const TriangleInTile& box,
                       const ShaderCalls& shader, TileWorker::State& w) {
-  VisibilityWriter<kDiscard> out(frame, t, shader, w, box);
+  VisibilityWriter<kWrites> out(frame, t, shader, w, box);
+  constexpr bool kDiscard = decltype(out)::kDiscard;
   const int tx0 = box.tx0, ty0 = box.ty0;
   const int x_min = box.x_min, x_max = box.x_max, y_first = box.y_first, y_last = box.y_last;
   const F8 zx = out.zx, zy = out.zy, z0 = out.z0;
@@ -294,7 +296,7 @@ template <bool kDiscard>
 // its depth-test passes per lane. Each path is its own function, so that each one's values get
 // the registers (one function holding all three spilled much of the small path's set-up).
 // Inlined into the bin loop (a call per small triangle cost its set-up a quarter more).
-template <bool kDiscard>
+template <RasterWrites kWrites>
 [[gnu::always_inline]] inline I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t,
                                                const TileBounds& tile, const ShaderCalls& shader,
                                                TileWorker::State& w) {
@@ -305,16 +307,16 @@ template <bool kDiscard>
   const I8 vertices = vertex_lanes(t);
   const int32_t extent = vertex_box_extent(vertices);
   assert(extent == vertex_box_extent(t));
-  if (extent <= kBlockMaxExtent) return draw_small_triangle<kDiscard>(frame, t, vertices, box, shader, w);
-  if (extent <= kBlock8x8MaxExtent) return draw_block8x8_triangle<kDiscard>(frame, t, box, shader, w);
-  return draw_span_triangle<kDiscard>(frame, t, box, shader, w);
+  if (extent <= kBlockMaxExtent) return draw_small_triangle<kWrites>(frame, t, vertices, box, shader, w);
+  if (extent <= kBlock8x8MaxExtent) return draw_block8x8_triangle<kWrites>(frame, t, box, shader, w);
+  return draw_span_triangle<kWrites>(frame, t, box, shader, w);
 }
 
 // Draws whose shader discards: out of line, off the bin loop's common path.
 [[gnu::noinline]] I8 draw_discarding_triangle(const Frame::State& frame, const RasterTriangle& t,
                                               const TileBounds& tile, const ShaderCalls& shader,
                                               TileWorker::State& w) {
-  return draw_triangle<true>(frame, t, tile, shader, w);
+  return draw_triangle<RasterWrites::visibility_discard>(frame, t, tile, shader, w);
 }
 
 }  // namespace
@@ -328,19 +330,15 @@ void prefetch_raster_records(const Frame::State& frame, int tile) {
   for (const uint32_t s : frame.bin(tile)) __builtin_prefetch(&triangles[s]);
 }
 
-void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
-                    TileWorker::State& w) {
+namespace {
+
+// The tile's bin through the paths of draw_triangle, into the cleared tile buffers.
+template <RasterWrites kWrites>
+void rasterize_bin(const Frame::State& frame, int tile, const ShaderCalls& shader, TileWorker::State& w) {
   const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
   const TileBounds bounds{tx0, ty0, std::min(tx0 + kTileSize, frame.viewport.width),
                           std::min(ty0 + kTileSize, frame.viewport.height)};
-  const F8 minus_inf(-std::numeric_limits<float>::infinity());
-  for (int i = 0; i < kTileSamples + 8; i += 8) {
-    minus_inf.store(&w.depth[i]);
-    I8(kNoTriangle).store(&w.slot[i]);
-  }
-  for (int i = 0; i < kBoundBlocks + 8; i += 8) minus_inf.store(&w.depth_bound[i]);
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
-
   // The bin holds slots into the frame's triangle array: the reads are scattered (mostly misses
   // to L3 or memory), so each record is prefetched kPrefetch triangles ahead, and the first
   // kPrefetch before the loop (without them every tile began with that many misses in a row).
@@ -351,14 +349,29 @@ void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shad
   for (std::size_t i = 0; i < bin.size(); ++i) {
     if (i + kPrefetch < bin.size()) __builtin_prefetch(&triangles[bin[i + kPrefetch]]);
     const RasterTriangle& t = triangles[bin[i]];
-    if (t.discard && shader.discard != nullptr)
+    if (kWrites != RasterWrites::depth && t.discard && shader.discard != nullptr)
       passed += draw_discarding_triangle(frame, t, bounds, shader, w);
     else
-      passed += draw_triangle<false>(frame, t, bounds, shader, w);
+      passed += draw_triangle<kWrites>(frame, t, bounds, shader, w);
   }
   alignas(32) int32_t lanes[8];
   passed.store(lanes);
   for (const int32_t n : lanes) w.stats.samples_depth_passed += static_cast<uint64_t>(n);
+}
+
+}  // namespace
+
+void rasterize_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
+                    TileWorker::State& w, bool depth_only) {
+  // Only depth is cleared: kNoDepth marks the empty samples, the slots need no clear (16 KB of
+  // stores a tile).
+  const F8 minus_inf(kNoDepth);
+  for (int i = 0; i < kTileSamples + 8; i += 8) minus_inf.store(&w.depth[i]);
+  for (int i = 0; i < kBoundBlocks + 8; i += 8) minus_inf.store(&w.depth_bound[i]);
+  if (depth_only)
+    rasterize_bin<RasterWrites::depth>(frame, tile, shader, w);
+  else
+    rasterize_bin<RasterWrites::visibility>(frame, tile, shader, w);
 }
 
 }  // namespace specula::raster

@@ -37,18 +37,16 @@ void resolve_packed_rgba8(const Frame::State& frame, int tile, const Target& tar
                              static_cast<std::size_t>(py0 - target.first_row) * target.row_stride_bytes;
   for (int y = 0; y < ny; ++y) {
     int32_t* out = reinterpret_cast<int32_t*>(first_row + static_cast<std::size_t>(y) * target.row_stride_bytes) + px0;
-    const int32_t* slot = w.slot + y * kTileSize;  // 8 samples past the row: padding
+    const float* depth = w.depth + y * kTileSize;  // 8 samples past the row: padding
     for (int x = 0; x < nx; x += 8) {
-      // kNoTriangle is the only negative slot: the sign bits are the empty samples.
-      static_assert(kNoTriangle < 0);
-      const I8 slots = I8::loadu(slot + x);
+      const M8 covered = F8::loadu(depth + x) != F8(kNoDepth);
       I8 pixels = background;
-      if (const unsigned bits = ~negative_bits(slots) & 0xffu; bits != 0) {
+      if (const unsigned bits = covered.bits(); bits != 0) {
         const I8 unpack = unpack_index(bits);
         const I8 code = srgb8(permute(F8::loadu(red), unpack)) |
                         (srgb8(permute(F8::loadu(green), unpack)) << 8) |
                         (srgb8(permute(F8::loadu(blue), unpack)) << 16) | opaque;
-        pixels = select_negative(slots, background, code);
+        pixels = select(covered, code, background);
         const int n = std::popcount(bits);
         red += n, green += n, blue += n;
       }
@@ -92,7 +90,7 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
       F8 rgba[4];
       if (s == 1) {
         const int i = (py - py0) * kTileSize + (px - px0);  // 8 samples past the row: padding
-        const M8 covered = I8::loadu(&w.slot[i]) != I8(kNoTriangle);
+        const M8 covered = F8::loadu(&w.depth[i]) != F8(kNoDepth);
         const I8 unpack = unpack_index(covered.bits());
         for (int c = 0; c < 3; ++c)
           rgba[c] = select(covered, permute(F8::loadu(&w.color[c][packed]), unpack), F8(bg[c]));
@@ -106,7 +104,7 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
           for (int sx = 0; sx < s; ++sx) {
             const I8 idx = min(I8((py - py0) * s + sy) * I8(kTileSize) + lane_x + I8(sx),
                                I8(kTileSamples - 1));
-            const M8 hit = gather(w.slot, idx) != I8(kNoTriangle);
+            const M8 hit = gather(w.depth, idx) != F8(kNoDepth);
             covered += mask_to_zero(hit, F8(1.0f));
             for (int c = 0; c < 3; ++c) sum[c] += mask_to_zero(hit, gather(w.color[c], idx));
           }

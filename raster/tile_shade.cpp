@@ -94,12 +94,12 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
   int32_t* depth = slot + kListSize;
   int num_visible = 0;
   for (int i = 0; i < kTileSamples; i += 8) {
-    const I8 slots = I8::load(&w.slot[i]);
-    const M8 covered = slots != I8(kNoTriangle);
+    const F8 z = F8::load(&w.depth[i]);
+    const M8 covered = z != F8(kNoDepth);
     const I8 pack = pack_index(covered.bits());
     permute(I8::step() + I8(i), pack).storeu(&sample[num_visible]);
-    permute(slots, pack).storeu(&slot[num_visible]);
-    permute(as_int(F8::load(&w.depth[i])), pack).storeu(&depth[num_visible]);
+    permute(I8::load(&w.slot[i]), pack).storeu(&slot[num_visible]);
+    permute(as_int(z), pack).storeu(&depth[num_visible]);
     num_visible += count(covered);
   }
   if (num_visible == 0) return;

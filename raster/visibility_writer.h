@@ -24,13 +24,21 @@ struct TriangleInTile {
   int x_min, x_max, y_first, y_last;
 };
 
+// What the raster pass writes for each sample that passes the depth test: its depth and its
+// triangle's slot (the visibility buffer the shade pass reads); the same once the draw's
+// discard() has kept it; or the depth alone (Frame::rasterize_tiles: a depth pass, which nothing
+// shades: the slot's masked store was one of a block's two).
+enum class RasterWrites { visibility, visibility_discard, depth };
+
 // The depth test and write of one triangle; `passed` counts its depth-test passes per lane (a
 // count in a local object stays in a register; adding into the caller's, in memory, made each
-// block wait for the previous block's store). kDiscard: the draw's shader discards (its call in
-// the loop would make every vector value spill, so the common case is a separate instance
-// without it). Construct one per triangle, locally, in the function that walks its samples.
-template <bool kDiscard>
+// block wait for the previous block's store). visibility_discard: the draw's shader discards (its
+// call in the loop would make every vector value spill, so the common case is a separate
+// instance without it). Construct one per triangle, locally, in the function that walks its
+// samples.
+template <RasterWrites kWrites>
 struct VisibilityWriter {
+  static constexpr bool kDiscard = kWrites == RasterWrites::visibility_discard;
   const Frame::State& frame;
   const RasterTriangle& t;
   const ShaderCalls& shader;
@@ -78,7 +86,7 @@ struct VisibilityWriter {
     }
     passed -= to_i8(pass);  // -1 in passing lanes
     store_masked(&w.depth[i], pass, z);
-    store_masked(&w.slot[i], pass, slot8);
+    if constexpr (kWrites != RasterWrites::depth) store_masked(&w.slot[i], pass, slot8);
   }
   // The samples of `in` of the 8 at (x, y), dx from dx_at(x), z_row from z_of_row(y).
   void write8(int x, int y, F8 dx, F8 z_row, M8 in) {

@@ -162,12 +162,6 @@ inline F8 mask_to_zero(M8 m, F8 a) { return _mm256_and_ps(m.v, a.v); }
 // a where lane m is negative, else b: the blend reads m's sign bits as they are (no compare
 // first, for an I8 whose sign is the condition).
 inline F8 select_negative(I8 m, F8 a, F8 b) { return _mm256_blendv_ps(b.v, a.v, _mm256_castsi256_ps(m.v)); }
-inline I8 select_negative(I8 m, I8 a, I8 b) {
-  return _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(b.v), _mm256_castsi256_ps(a.v),
-                                              _mm256_castsi256_ps(m.v)));
-}
-// Bit k set where lane k is negative (its sign bit), without a compare.
-inline unsigned negative_bits(I8 m) { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(m.v))); }
 
 // ---- masked memory and gathers ----
 // Lanes outside m read as 0 and touch no memory.

@@ -189,16 +189,6 @@ inline F8 select_negative(I8 m, F8 a, F8 b) {
   for (int i = 0; i < 8; ++i) r.v[i] = m.v[i] < 0 ? a.v[i] : b.v[i];
   return r;
 }
-inline I8 select_negative(I8 m, I8 a, I8 b) {
-  I8 r;
-  for (int i = 0; i < 8; ++i) r.v[i] = m.v[i] < 0 ? a.v[i] : b.v[i];
-  return r;
-}
-inline unsigned negative_bits(I8 m) {
-  unsigned bits = 0;
-  for (int i = 0; i < 8; ++i) bits |= (m.v[i] < 0 ? 1u : 0u) << i;
-  return bits;
-}
 
 // ---- masked memory and gathers ----
 inline F8 load_masked(const float* p, M8 m) {

@@ -155,17 +155,6 @@ TEST(Lanes, SelectNegativeTakesTheFirstWhereTheSignBitIsSet) {
   }
 }
 
-TEST(Lanes, SelectNegativeOfIntegersAndNegativeBitsReadTheSignBitOnly) {
-  const int32_t m[8] = {-1, 0, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(),
-                        -(1 << 30), 1, 123456, -7};
-  const I8 r = select_negative(I8::loadu(m), I8::step(), I8(-99));
-  for (int l = 0; l < 8; ++l) EXPECT_EQ(r[l], m[l] < 0 ? l : -99) << "lane " << l;
-  EXPECT_EQ(negative_bits(I8::loadu(m)), 0b10010101u);  // lanes 0, 2, 4 and 7 are negative
-  EXPECT_EQ(negative_bits(I8::loadu(m)), (I8::loadu(m) < I8(0)).bits());
-  EXPECT_EQ(negative_bits(I8(0)), 0u);
-  EXPECT_EQ(negative_bits(I8(-1)), 0xffu);
-}
-
 TEST(Lanes, MasksCombineAndCount) {
   const M8 a = M8::from_bits(0b10110010), b = M8::from_bits(0b01100110);
   EXPECT_EQ((a & b).bits(), 0b00100010u);
