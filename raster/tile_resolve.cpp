@@ -97,17 +97,27 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
         rgba[3] = select(covered, F8(1.0f), F8(bg.a));
         packed += count(covered);
       } else {
-        // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k.
+        // Sum the s x s samples of each of the 8 pixels: lane k is pixel px + k. A sample row of
+        // 8 pixels is 8 s consecutive samples (inside the tile row): read whole, summed in adjacent
+        // pairs (s = 2) or pairs of pairs (s = 4), rows added in order.
         F8 sum[3] = {F8(0.0f), F8(0.0f), F8(0.0f)}, covered(0.0f);
-        const I8 lane_x = (I8::step() + I8(px - px0)) * I8(s);
-        for (int sy = 0; sy < s; ++sy)
-          for (int sx = 0; sx < s; ++sx) {
-            const I8 idx = min(I8((py - py0) * s + sy) * I8(kTileSize) + lane_x + I8(sx),
-                               I8(kTileSamples - 1));
-            const M8 hit = gather(w.depth, idx) != F8(kNoDepth);
-            covered += mask_to_zero(hit, F8(1.0f));
-            for (int c = 0; c < 3; ++c) sum[c] += mask_to_zero(hit, gather(w.color[c], idx));
-          }
+        for (int sy = 0; sy < s; ++sy) {
+          const int first = ((py - py0) * s + sy) * kTileSize + (px - px0) * s;
+          // The row's samples' values where covered, 0 elsewhere, in 8-lane parts; `value` -1 is
+          // coverage (1 per covered sample).
+          auto row_sum = [&](int value) {
+            F8 part[4];
+            for (int k = 0; k < s; ++k) {
+              const int at = first + 8 * k;
+              const M8 hit = F8::load(&w.depth[at]) != F8(kNoDepth);
+              part[k] = mask_to_zero(hit, value < 0 ? F8(1.0f) : F8::load(&w.color[value][at]));
+            }
+            if (s == 2) return add_adjacent_pairs(part[0], part[1]);
+            return add_adjacent_pairs(add_adjacent_pairs(part[0], part[1]), add_adjacent_pairs(part[2], part[3]));
+          };
+          covered += row_sum(-1);
+          for (int c = 0; c < 3; ++c) sum[c] += row_sum(c);
+        }
         const F8 empty = F8(static_cast<float>(s * s)) - covered;
         for (int c = 0; c < 3; ++c) rgba[c] = fma(empty, F8(bg[c]), sum[c]) * inv_count;
         rgba[3] = fma(empty, F8(bg.a), covered) * inv_count;

@@ -253,6 +253,12 @@ inline void store_records4(float* p, const F8 in[4]) {
   _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(r2, r3, 0x31));
 }
 
+// Lane k: element 2k + element 2k + 1 of the sixteen floats a, b (a first).
+inline F8 add_adjacent_pairs(F8 a, F8 b) {
+  const __m256 h = _mm256_hadd_ps(a.v, b.v);  // a01 a23 b01 b23 | a45 a67 b45 b67
+  return _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(h), _MM_SHUFFLE(3, 1, 2, 0)));
+}
+
 inline float reduce_add(F8 a) {  // fixed order: ((0+4)+(2+6)) + ((1+5)+(3+7))
   __m128 s = _mm_add_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
   s = _mm_add_ps(s, _mm_movehl_ps(s, s));

@@ -248,6 +248,11 @@ inline void store_records4(float* p, const F8 in[4]) {
 }
 
 // ---- horizontal (same association order as the AVX2 version) ----
+inline F8 add_adjacent_pairs(F8 a, F8 b) {
+  F8 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = a.v[2 * i] + a.v[2 * i + 1], r.v[i + 4] = b.v[2 * i] + b.v[2 * i + 1];
+  return r;
+}
 inline float reduce_add(F8 a) {
   const float* v = a.v;
   return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));

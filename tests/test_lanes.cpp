@@ -291,6 +291,13 @@ TEST(Lanes, RecordsOfFourAndThreeFieldsLoadGatherAndStore) {
     for (int j = 0; j < 3; ++j) EXPECT_EQ(t[j][k], 100 + 3 * k + j) << "lane " << k << " field " << j;
 }
 
+TEST(Lanes, AddAdjacentPairsSumsEachPairOfSixteenInOrder) {
+  float v[16];
+  for (int i = 0; i < 16; ++i) v[i] = static_cast<float>(1 << i);  // every sum is exact and distinct
+  const F8 r = add_adjacent_pairs(F8::loadu(v), F8::loadu(v + 8));
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(r[k], v[2 * k] + v[2 * k + 1]) << "lane " << k;
+}
+
 TEST(Lanes, ReductionsUseFixedOrder) {
   const float v[8] = {1e8f, 1.0f, -1e8f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
   const float want = ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
