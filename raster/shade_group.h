@@ -26,9 +26,9 @@ struct ShadeGroup {
   float ssaa = 1;            // samples per pixel along x and y
   uint32_t draw = 0;         // PixelBatch::draw
   // Per list entry: the sample's index in the tile (64 * row + column: tiles are 64 samples wide,
-  // tile_shade.cpp checks), its triangle slot, the
-  // bits of its depth in the visibility buffer, and its colour buffer entry (null: entry i for
-  // list entry i). The lists have 8 entries of padding past `end`.
+  // tile_shade.cpp checks), its triangle slot, the bits of its depth in the visibility buffer,
+  // and its colour buffer entry (null: entry i for list entry i). The lists have 8 entries of
+  // padding past `end`.
   const int32_t* sample = nullptr;
   const int32_t* slot = nullptr;
   const int32_t* depth = nullptr;

@@ -14,42 +14,6 @@
 
 namespace specula::raster {
 
-namespace {
-
-// The samples to shade, grouped by draw: group g (draw draw_first + g) is list entries
-// [group_start[g], group_start[g + 1]).
-struct ShadeLists {
-  const int32_t* sample;  // index in the tile
-  const int32_t* slot;    // triangle
-  const int32_t* depth;   // the bits of the sample's depth in the visibility buffer
-  const int32_t* dest;    // colour buffer entry; null: entry i for list entry i
-  const std::vector<uint32_t>& group_start;
-  uint32_t draw_first;
-  int tx0, ty0;  // the tile's first sample
-};
-
-// Each draw's group through the shader's loop (shade_group.h): one call per group.
-void shade_groups(const Frame::State& frame, const ShadeLists& in, const ShaderCalls& shader,
-                  TileWorker::State& w) {
-  static_assert(kTileSize == 64, "shade_group.h: sample index = 64 * row + column");
-  ShadeGroup group;
-  group.planes = frame.planes.data();
-  group.num_varyings = frame.desc.num_varyings;
-  group.derivatives = frame.desc.needs_derivatives;
-  group.ssaa = static_cast<float>(frame.desc.ssaa);
-  group.sample = in.sample, group.slot = in.slot, group.depth = in.depth, group.dest = in.dest;
-  group.tx0 = in.tx0, group.ty0 = in.ty0;
-  for (int c = 0; c < 3; ++c) group.color[c] = w.color[c];
-  for (uint32_t g = 0; g + 1 < in.group_start.size(); ++g) {
-    group.begin = static_cast<int>(in.group_start[g]), group.end = static_cast<int>(in.group_start[g + 1]);
-    if (group.begin == group.end) continue;
-    group.draw = frame.draws[in.draw_first + g].draw_id;
-    shader.shade_group(shader.shader, group);
-  }
-}
-
-}  // namespace
-
 // The plane records the shade pass of `tile` reads (the first plane_fields(nv) floats of each
 // binned triangle's): they are scattered over the frame, so their fetches are started together
 // instead of each batch waiting for its own. Triangles with no visible sample are prefetched too
@@ -137,7 +101,23 @@ void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
     group_start.assign({0, static_cast<uint32_t>(num_visible)});
   }
 
-  shade_groups(frame, {sample, slot, depth, dest, group_start, draw_first, tx0, ty0}, shader, w);
+  // Each draw's group (list entries [group_start[g], group_start[g + 1]), draw draw_first + g)
+  // through the shader's loop (shade_group.h): one call per group.
+  static_assert(kTileSize == 64, "shade_group.h: sample index = 64 * row + column");
+  ShadeGroup group;
+  group.planes = frame.planes.data();
+  group.num_varyings = frame.desc.num_varyings;
+  group.derivatives = frame.desc.needs_derivatives;
+  group.ssaa = static_cast<float>(frame.desc.ssaa);
+  group.sample = sample, group.slot = slot, group.depth = depth, group.dest = dest;
+  group.tx0 = tx0, group.ty0 = ty0;
+  for (int c = 0; c < 3; ++c) group.color[c] = w.color[c];
+  for (uint32_t g = 0; g + 1 < group_start.size(); ++g) {
+    group.begin = static_cast<int>(group_start[g]), group.end = static_cast<int>(group_start[g + 1]);
+    if (group.begin == group.end) continue;
+    group.draw = frame.draws[draw_first + g].draw_id;
+    shader.shade_group(shader.shader, group);
+  }
   w.stats.samples_shaded += static_cast<uint64_t>(num_visible);
 }
 
