@@ -143,8 +143,10 @@ unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8
   const I8 largest = max(max(i0, i1), i2);  // inactive lanes hold index 0
   const int64_t num_floats = static_cast<int64_t>(v.num_vertices) * nv;
   for (int c = 0; c < nv; c += 4) {
-    // Lanes whose four floats from varying c end inside the array: index <= last_row.
-    const int64_t last_row = nv == 0 ? -1 : (num_floats - c - 4) / nv;
+    // Lanes whose four floats from varying c end inside the array: index <= last_row (-1: none;
+    // not the division of a negative room, which truncates to 0).
+    const int64_t room = num_floats - c - 4;
+    const int64_t last_row = room < 0 ? -1 : room / nv;
     F8 a[3][4];
     if (last_row >= 0 && all(largest <= I8(static_cast<int32_t>(std::min<int64_t>(last_row, INT32_MAX))))) {
       gather_records4(v.varyings + c, i0, a[0], nv);
