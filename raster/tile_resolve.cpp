@@ -101,22 +101,24 @@ void resolve_tile(const Frame::State& frame, int tile, const Target& target,
         // 8 pixels is 8 s consecutive samples (inside the tile row): read whole, summed in adjacent
         // pairs (s = 2) or pairs of pairs (s = 4), rows added in order.
         F8 sum[3] = {F8(0.0f), F8(0.0f), F8(0.0f)}, covered(0.0f);
+        // Lane k of the sum of the s (2 or 4) parts of 8 consecutive samples: pixel k's s samples.
+        auto pixel_sums = [s](const F8* part) {
+          const F8 pairs = add_adjacent_pairs(part[0], part[1]);
+          return s == 2 ? pairs : add_adjacent_pairs(pairs, add_adjacent_pairs(part[2], part[3]));
+        };
         for (int sy = 0; sy < s; ++sy) {
           const int first = ((py - py0) * s + sy) * kTileSize + (px - px0) * s;
-          // The row's samples' values where covered, 0 elsewhere, in 8-lane parts; `value` -1 is
-          // coverage (1 per covered sample).
-          auto row_sum = [&](int value) {
-            F8 part[4];
-            for (int k = 0; k < s; ++k) {
-              const int at = first + 8 * k;
-              const M8 hit = F8::load(&w.depth[at]) != F8(kNoDepth);
-              part[k] = mask_to_zero(hit, value < 0 ? F8(1.0f) : F8::load(&w.color[value][at]));
-            }
-            if (s == 2) return add_adjacent_pairs(part[0], part[1]);
-            return add_adjacent_pairs(add_adjacent_pairs(part[0], part[1]), add_adjacent_pairs(part[2], part[3]));
-          };
-          covered += row_sum(-1);
-          for (int c = 0; c < 3; ++c) sum[c] += row_sum(c);
+          M8 hit[4];
+          F8 part[4];
+          for (int k = 0; k < s; ++k) {
+            hit[k] = F8::load(&w.depth[first + 8 * k]) != F8(kNoDepth);
+            part[k] = mask_to_zero(hit[k], F8(1.0f));
+          }
+          covered += pixel_sums(part);
+          for (int c = 0; c < 3; ++c) {
+            for (int k = 0; k < s; ++k) part[k] = mask_to_zero(hit[k], F8::load(&w.color[c][first + 8 * k]));
+            sum[c] += pixel_sums(part);
+          }
         }
         const F8 empty = F8(static_cast<float>(s * s)) - covered;
         for (int c = 0; c < 3; ++c) rgba[c] = fma(empty, F8(bg[c]), sum[c]) * inv_count;
