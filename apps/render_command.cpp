@@ -61,9 +61,12 @@ RenderOptions to_options(const RenderArgs& a) {
 }
 
 void print_choices(const std::vector<MaterialChoice>& choices) {
-  for (const MaterialChoice& c : choices)
-    std::printf("  material '%s': cosn %s, n = %g, bound %.3g (<= %.3g levels)\n",
+  for (const MaterialChoice& c : choices) {
+    std::printf("  material '%s': cosn %s, n = %g, bound %.3g (<= %.3g levels)",
                 c.material.c_str(), c.method.c_str(), c.n, c.bound, c.bound_levels);
+    if (c.skip_below > 0) std::printf(", highlight skipped at x <= %.3g", c.skip_below);
+    std::printf("\n");
+  }
 }
 
 void run_render(const RenderArgs& a) {

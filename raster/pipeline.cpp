@@ -173,10 +173,17 @@ ChosenMethods choose_methods(const Scene& scene, const RenderOptions& options,
         }
       }
     }
-    const double bound = pick->prepare(shader_n).bound;
+    double bound = pick->prepare(shader_n).bound, skip_below = 0.0;
+    if (automatic && shader_n > 0.0) {
+      // The highlight tail x^n <= half the tolerance is not shown (S = 0 there, not evaluated).
+      // A lane is either skipped or evaluated, so its error is the tail's or the method's.
+      const double tail = 0.5 * options.tolerance / (scale[m] * kLevelsPerLinearUnit);  // inf: no ks
+      skip_below = tail >= 1.0 ? 1.0 : std::pow(tail, 1.0 / shader_n);
+      bound = std::max(bound, std::pow(skip_below, shader_n) * (scale[m] > 0.0));
+    }
     out.methods.push_back(pick);
     out.choices.push_back({material_label(scene, m), std::string(pick->name), n, bound,
-                           bound * scale[m] * kLevelsPerLinearUnit});
+                           bound * scale[m] * kLevelsPerLinearUnit, skip_below});
   }
   return out;
 }
@@ -364,6 +371,11 @@ PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
   for (size_t m = 0; m < scene.materials.size(); ++m)
     shader.materials.push_back(
         prepare_material(scene.materials[m], ambient, options.overrides, *chosen.methods[m]));
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    ShadingMaterial& material = shader.materials[m];
+    if (chosen.choices[m].skip_below > material.cosn.zero_below)
+      skip_specular_at_or_below(material, chosen.choices[m].skip_below);
+  }
 
   raster::FrameDesc desc;
   desc.width = options.width;

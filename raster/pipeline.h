@@ -49,8 +49,13 @@ struct MaterialChoice {
   std::string material;     // Material::name (or "material K")
   std::string method;       // cos^n method name
   double n = 0;             // exponent after overrides
-  double bound = 0;         // certified max |S - x^n| (the method prepared for cosn_exponent)
+  double bound = 0;         // certified max |S - x^n| (the method prepared for cosn_exponent;
+                            // under auto, at least the skipped tail's)
   double bound_levels = 0;  // bound x max_channel Σ ks·IP·exposure x 255 x 12.92
+  // Under auto: the cos^n input (Phong R·V, Blinn (N·H)^2) at or below which S is shaded as 0
+  // without evaluating it, chosen so that the skipped x^n is worth at most half the tolerance;
+  // 0 otherwise (named methods skip only where they return 0, with the same bits).
+  double skip_below = 0;
 };
 
 struct RenderResult {

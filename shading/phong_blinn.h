@@ -184,6 +184,11 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
       if constexpr (kBlinn) ndl = nl / len_n;
       else ndl = nl;
     }
+    const F8 diff = mask_to_zero(lit, ndl * attenuation);
+    for (int c = 0; c < 3; ++c) diffuse[c] = fma(F8(light.radiance[c]), diff, diffuse[c]);
+    // The specular input x; a light none of whose lit lanes has x above m.skip_specular_below
+    // adds S = 0 without the cos^n (and for Blinn without the division).
+    const F8 skip_below = F8(m.skip_specular_below);
     F8 x;
     if constexpr (kBlinn) {
       // (N·H)^2; 0 where N·H <= 0 or H = 0 (|dH|^2 <= kGuardLength2 (d |V'|)^2).
@@ -191,13 +196,14 @@ inline void shade_lanes(const ShadingMaterial& m, std::span<const ShadingLight> 
       const F8 hd2 = dot(hd, hd);
       const F8 nh = dot(n, hd);
       const M8 h_ok = (hd2 > F8(kGuardLength2) * (d2 * v2)) & (nh > F8::zero());
-      x = mask_to_zero(h_ok, (nh * nh) / select(h_ok, n2 * hd2, F8(1.0f)));
+      const F8 nh2 = nh * nh, den = n2 * hd2;  // x = nh2 / den
+      if (none(lit & h_ok & (nh2 > skip_below * den))) continue;
+      x = mask_to_zero(h_ok, nh2 / select(h_ok, den, F8(1.0f)));
     } else {
       x = fms(F8(2.0f) * ndl, ndv, dot(l, v) * inv_d);  // R·V
+      if (none(lit & (x > skip_below))) continue;
     }
     const F8 lit_attenuation = mask_to_zero(lit, attenuation);
-    const F8 diff = mask_to_zero(lit, ndl * attenuation);
-    for (int c = 0; c < 3; ++c) diffuse[c] = fma(F8(light.radiance[c]), diff, diffuse[c]);
     if (lit_lights.count == 0) x_first = x;
     x.store(lit_lights.x + 8 * lit_lights.count);
     lit_lights.weight[lit_lights.count] = lit_attenuation;

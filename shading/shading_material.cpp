@@ -30,7 +30,13 @@ ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
   s.emissive = m.emissive;
   s.double_sided = m.double_sided;
   s.cosn = cosn::prepare(method, cosn_exponent(s.model, effective_shininess(m, o)));
+  skip_specular_at_or_below(s, s.cosn.zero_below);
   return s;
+}
+
+void skip_specular_at_or_below(ShadingMaterial& m, double below) {
+  const double clamped = std::clamp(below, 0.0, 1.0);  // NaN passes std::clamp and fails > 0: 0
+  m.skip_specular_below = clamped > 0.0 ? static_cast<float>(clamped * (1.0 - 0x1p-21)) : 0.0f;
 }
 
 }  // namespace specula

@@ -18,7 +18,17 @@ struct ShadingMaterial {
   glm::vec3 emissive{0.0f};  // added as is
   bool double_sided = false;
   cosn::Prepared cosn;       // cos^n method prepared for cosn_exponent(model, n)
+  // The shader sets S = 0 without evaluating cos^n for a light whose eight lanes all have their
+  // cos^n input at or below this (shading/phong_blinn.h). Set through skip_specular_at_or_below.
+  float skip_specular_below = 0.0f;
 };
+
+// Lets the shader skip cos^n for inputs x <= below (in [0, 1]): the method's zero region
+// cosn.zero_below (prepare_material: the same bits as evaluating), or under --cosn auto a larger
+// x whose highlight tail the tolerance cannot show. Stored lowered by 2^-21 relative: the Blinn
+// shader tests (N·H)^2 > below * |N|^2 |H|^2 without the division that gives x, and the margin
+// covers its roundings, so no lane whose x exceeds `below` is skipped.
+void skip_specular_at_or_below(ShadingMaterial& m, double below);
 
 // Overrides from the command line / RenderOptions; unset fields keep the material's values.
 struct MaterialOverrides {

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "shading/cosn/method_support.h"
 
@@ -34,6 +37,20 @@ double reference(double x, double n) {
 }
 
 namespace detail {
+
+float zero_region_of_monotone(const Prepared& p) {
+  const auto is_zero = [&](uint32_t bits) {
+    return p.method->eval(p, F8(std::bit_cast<float>(bits)))[0] == 0.0f;
+  };
+  uint32_t lo = 0, hi = std::bit_cast<uint32_t>(1.0f);  // eval(0) == 0 (contract)
+  if (is_zero(hi)) return 0.0f;  // n = 0 aside, eval(1) = 1; nothing to state otherwise
+  while (hi - lo > 1) {  // invariant: eval(lo) == 0, eval(hi) != 0
+    const uint32_t mid = lo + (hi - lo) / 2;
+    (is_zero(mid) ? lo : hi) = mid;
+  }
+  const float x = std::bit_cast<float>(lo);
+  return x >= std::numeric_limits<float>::min() ? x : 0.0f;
+}
 
 double sampled_max_error(double n, double (*f)(const Prepared& p, double x), const Prepared& p) {
   // At x <= 0 and x >= 1 the contract, not the model, gives the value.

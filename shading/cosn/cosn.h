@@ -35,6 +35,12 @@ struct Prepared {
   double bound = 1.0;   // certified max |eval(x) - x^n| over x in [0, 1] for this n
   alignas(32) float c[16] = {};  // method-specific constants (documented per method)
   int k = 0;                     // method-specific integer (squarings, table size, ...)
+  // eval(x) == 0 for every x <= zero_below (always >= 0; 0 where the method states no more than
+  // the contract's x <= 0). Methods whose eval is non-decreasing in x (exact, pow-float, the
+  // limit family) state the largest such float: where x^n flushes below 2^-24, or limit's clamp
+  // to 0. A caller may skip eval for eight lanes at or below it (the shader does) and get the
+  // same bits.
+  float zero_below = 0.0f;
   std::shared_ptr<const std::vector<float>> table;  // method-specific table, or null
 };
 

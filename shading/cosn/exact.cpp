@@ -17,6 +17,7 @@ Prepared prepare_exact(double n) {
   detail::put_double(p, 0, detail::clamp_exponent(n));
   // Rounding to float is <= 2^-25; the flush loses < 2^-24; they never apply to the same lane.
   p.bound = detail::kFlushError;
+  p.zero_below = detail::zero_region_of_monotone(p);
   return p;
 }
 

@@ -41,6 +41,10 @@ Prepared prepare_with_k(const Method& m, double n, int k, bool corrected) {
   p.c[1] = corrected ? static_cast<float>(0.5 * r * (1.0 - r)) : 0.0f;
   const double rounding = detail::kUnitRoundoff * (k + 3) + 0x1p-25 + detail::kFlushError;
   p.bound = detail::sampled_max_error(nc, limit_model, p) * 1.01 + rounding;
+  // Non-decreasing in x: the base's complement d (r + second d), d = 1 - x, grows with d (r >= 0;
+  // second = r (1 - r) / 2 >= 0, limit-corrected's r = n / 2^ceil(log2 n) being <= 1), is
+  // clamped to 1, then squared with correctly rounded fmas.
+  p.zero_below = detail::zero_region_of_monotone(p);
   return p;
 }
 

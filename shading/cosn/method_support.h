@@ -69,6 +69,14 @@ void eval_span(const Prepared& p, const float* x, float* y, std::size_t count) {
   }
 }
 
+// Prepared::zero_below of a method whose eval is non-decreasing in x over [0, 1] (by
+// construction: a monotone formula of correctly rounded operations, or pow-float, whose 1e-11
+// relative error is far below the ~6e-8 relative step between floats): the largest float x with
+// eval(p, x) == 0, by bisection over the bit patterns of the floats in [0, 1] (ordered like
+// their values). 0 when that region does not reach FLT_MIN (subnormal inputs read as 0 under
+// DAZ, so a region found there would not hold in IEEE mode). p.method must be set.
+float zero_region_of_monotone(const Prepared& p);
+
 // Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x
 // and log-spaced in 1 - x) and golden-section refinement around the largest samples. An
 // ESTIMATE, not a proof: methods that use it say so.

@@ -23,6 +23,7 @@ Prepared prepare_pow_float(double n) {
   Prepared p = detail::prepared_for(kPowFloat, n);
   detail::put_double(p, 0, detail::clamp_exponent(n));
   p.bound = detail::kFlushError + 1e-11;
+  p.zero_below = detail::zero_region_of_monotone(p);
   return p;
 }
 
