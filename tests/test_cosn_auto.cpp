@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -52,6 +53,36 @@ TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
     EXPECT_FALSE(all_exact) << "auto never picked a cheaper method than exact";
     for (const MaterialChoice& c : choices) EXPECT_LE(c.bound_levels, 1.0) << c.material;
   }
+}
+
+// Auto skips the highlight where x^n is worth at most half the tolerance, and reports it: the
+// skipped input lies above the method's own zero region, and the skipped tail, in levels, is
+// within half the tolerance (bound_levels / bound is the material's levels per unit of S).
+TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
+  const Scene scene = builtin_scene("default");
+  RenderOptions o;
+  o.cosn = "auto";
+  for (double tolerance : {1.0, 0.25}) {
+    o.tolerance = tolerance;
+    const std::vector<MaterialChoice> choices = choose_cosn_methods(scene, o);
+    ASSERT_EQ(choices.size(), scene.materials.size());
+    for (size_t m = 0; m < choices.size(); ++m) {
+      const MaterialChoice& c = choices[m];
+      const double shader_n = cosn_exponent(effective_model(scene.materials[m], o.overrides), c.n);
+      const double zero_below = cosn::prepare(*cosn::find_method(c.method), shader_n).zero_below;
+      SCOPED_TRACE(::testing::Message() << c.material << " tolerance " << tolerance);
+      EXPECT_GT(c.skip_below, zero_below);
+      EXPECT_LE(c.skip_below, 1.0);
+      ASSERT_GT(c.bound, 0.0);
+      const double tail_levels = std::pow(c.skip_below, shader_n) * c.bound_levels / c.bound;
+      EXPECT_LE(tail_levels, 0.5 * tolerance * (1 + 1e-9));
+      EXPECT_GT(tail_levels, 0.49 * tolerance) << "the skip spends less of the tolerance than it may";
+      EXPECT_LE(c.bound_levels, tolerance * (1 + 1e-9));
+    }
+  }
+  // Named methods report no skipped tail.
+  o.cosn = "pow-float";
+  for (const MaterialChoice& c : choose_cosn_methods(scene, o)) EXPECT_EQ(c.skip_below, 0.0) << c.material;
 }
 
 TEST(CosnAuto, EverySharedModelStaysWithinOneLevelOfExact) {

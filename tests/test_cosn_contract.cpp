@@ -110,6 +110,54 @@ TEST(CosnContract, ResultsNearTheFlushThresholdAreZeroOrAtLeastTwoToTheMinus24) 
     }
 }
 
+// Prepared::zero_below: eval is 0 on all of [0, zero_below] (every float just below it, and
+// log-spaced down to FLT_MIN), in IEEE and FTZ/DAZ modes; the region is the largest (the next
+// float up is not 0); exact and pow-float state it where x^n crosses the flush, 2^(-24/n).
+void check_zero_region(const Method& m, double n) {
+  const Prepared p = prepare(m, n);
+  const float z = p.zero_below;
+  SCOPED_TRACE(::testing::Message() << m.name << " n=" << n << " zero_below=" << z);
+  ASSERT_GE(z, 0.0f);
+  ASSERT_LT(z, 1.0f);
+  if (z == 0.0f) return;
+  ASSERT_GE(z, std::numeric_limits<float>::min());
+  EXPECT_NE(eval(p, F8(std::nextafter(z, 1.0f)))[0], 0.0f) << "region not the largest";
+  float x = z;
+  for (int i = 0; i < 4096; ++i, x = std::nextafter(x, 0.0f))
+    ASSERT_EQ(eval(p, F8(x))[0], 0.0f) << "x=" << x;
+  const double decades = std::log2(z / std::numeric_limits<float>::min());
+  for (int i = 0; i <= 4096; ++i) {
+    const float xl = static_cast<float>(z * std::exp2(-decades * i / 4096.0));
+    ASSERT_EQ(eval(p, F8(xl))[0], 0.0f) << "x=" << xl;
+  }
+}
+
+TEST(CosnContract, ZeroRegionIsZeroAndMaximal) {
+  const double exponents[] = {0.0, 0.1, 0.25, 1.0, 7.3, 16.0, 32.0, 500.0, 1000.0, 10000.0};
+  for (bool ftz : {false, true}) {
+    ScopedFlushDenormals mode(ftz);
+    for (const Method* m : all_methods())
+      for (double n : exponents) check_zero_region(*m, n);
+  }
+}
+
+TEST(CosnContract, ExactMethodsStateTheirZeroRegionAtTheFlush) {
+  for (const char* name : {"exact", "pow-float"})
+    for (double n : {1.0, 8.0, 32.0, 1000.0}) {
+      const double flush = std::pow(0x1p-24, 1.0 / n);
+      const float z = prepare(*find_method(name), n).zero_below;
+      EXPECT_NEAR(z, flush, 2e-7 * flush) << name << " n=" << n;
+    }
+  // n = 0.1: 2^-240 is below every float, so no region can be stated.
+  EXPECT_EQ(prepare(*find_method("pow-float"), 0.1).zero_below, 0.0f);
+  // limit-k4 at n = 32: the base 1 - 2 (1 - x) is clamped to 0 for x <= 1/2, and its 16th power
+  // flushes up to about x = 1 - (1 - 2^-1.5) / 2 = 0.677 (the complement form rounds 1 - d to
+  // multiples of 2^-24, which moves the region's end down to ~0.669).
+  const float k4 = prepare(*find_method("limit-k4"), 32).zero_below;
+  EXPECT_GT(k4, 0.66f);
+  EXPECT_LT(k4, 0.678f);
+}
+
 TEST(CosnContract, ExponentIsClampedToTenThousand) {
   for (const Method* m : all_methods()) {
     EXPECT_EQ(prepare(*m, 20000).n, 10000.0f) << m->name;

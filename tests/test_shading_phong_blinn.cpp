@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "shading/phong_blinn.h"
@@ -99,6 +100,117 @@ double compare_to_reference(const Material& mat, ShadingModel model, float n,
     }
   }
   return worst;
+}
+
+// Every channel of every lane of `c` shaded by `sm` (c.position.size() a multiple of 8).
+std::vector<float> shade_points(const ShadingMaterial& sm, const std::vector<ShadingLight>& lights,
+                                const Viewer& viewer, const Case& c) {
+  std::vector<float> out;
+  for (size_t i = 0; i + 8 <= c.position.size(); i += 8) {
+    alignas(32) float p[3][8], nn[3][8];
+    for (int l = 0; l < 8; ++l)
+      for (int k = 0; k < 3; ++k) {
+        p[k][l] = c.position[i + l][k];
+        nn[k][l] = c.normal[i + l][k];
+      }
+    SurfaceLanes s;
+    for (int k = 0; k < 3; ++k) {
+      s.position[k] = F8::load(p[k]);
+      s.normal[k] = F8::load(nn[k]);
+    }
+    F8 rgb[3];
+    shade_phong_blinn(sm, lights, viewer, s, rgb);
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 8; ++l) out.push_back(rgb[k][l]);
+  }
+  return out;
+}
+
+// Points of a unit sphere's visible half seen from (0, 0, 5), in rows of eight neighbours, as
+// the renderer hands them over (batches that lie wholly outside a highlight are common).
+Case sphere_points(int rows) {
+  Case c;
+  for (int r = 0; r < rows; ++r)
+    for (int i = 0; i < 64; ++i) {
+      const float u = -0.95f + 1.9f * i / 63.0f, v = -0.95f + 1.9f * r / (rows - 1.0f);
+      const float z2 = 1.0f - u * u - v * v;
+      const glm::vec3 p(u, v, std::sqrt(std::max(z2, 0.0025f)));
+      c.position.push_back(p);
+      c.normal.push_back(p);
+    }
+  return c;
+}
+
+// The shader skips cos^n where the method's zero region (Prepared::zero_below) makes S = 0:
+// the same bits as evaluating everywhere, for both models, several methods and exponents.
+TEST(PhongBlinn, SkippingTheMethodsZeroRegionGivesTheSameBits) {
+  std::mt19937 rng(11);
+  const std::vector<Light> lights = random_lights(rng);
+  std::vector<ShadingLight> sl;
+  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
+  Viewer viewer;
+  viewer.position = {0.0f, 0.0f, 5.0f};
+  const Case c = sphere_points(48);
+  Material mat;
+  mat.kd = {0.5f, 0.4f, 0.3f};
+  mat.ks = {0.6f, 0.6f, 0.6f};
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
+    for (const char* name : {"exact", "pow-float", "limit", "limit-k4"})
+      for (float n : {8.0f, 64.0f, 1000.0f}) {
+        MaterialOverrides o;
+        o.has_model = o.has_shininess = true;
+        o.model = model;
+        o.shininess = n;
+        const ShadingMaterial skipping = prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method(name));
+        ShadingMaterial evaluating = skipping;
+        evaluating.skip_specular_below = 0.0f;
+        SCOPED_TRACE(::testing::Message() << name << " n=" << n << " model=" << int(model));
+        // The limit family has a region only where n exceeds its 2^k (limit-k4: 16).
+        if (std::string(name).starts_with("limit") && skipping.skip_specular_below == 0.0f) continue;
+        ASSERT_GT(skipping.skip_specular_below, 0.0f) << "no zero region stated";
+        EXPECT_EQ(shade_points(skipping, sl, viewer, c), shade_points(evaluating, sl, viewer, c));
+      }
+}
+
+// What is skipped is S alone: skipping every input below 1 gives the bits of ks = 0, and on
+// these points (which do have highlights) differs from evaluating.
+TEST(PhongBlinn, SkippingEveryInputDropsTheHighlightOnly) {
+  std::mt19937 rng(12);
+  const std::vector<Light> lights = random_lights(rng);
+  std::vector<ShadingLight> sl;
+  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
+  Viewer viewer;
+  viewer.position = {0.0f, 0.0f, 5.0f};
+  const Case c = sphere_points(40);
+  Material mat;
+  mat.ks = {0.6f, 0.5f, 0.4f};
+  for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
+    MaterialOverrides o;
+    o.has_model = o.has_shininess = true;
+    o.model = model;
+    o.shininess = 20.0f;
+    const ShadingMaterial evaluating = prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method("pow-float"));
+    ShadingMaterial skipping = evaluating, no_specular = evaluating;
+    skip_specular_at_or_below(skipping, 1.0);
+    no_specular.ks = no_specular.ks_tinted = glm::vec3(0.0f);
+    const std::vector<float> dark = shade_points(no_specular, sl, viewer, c);
+    EXPECT_EQ(shade_points(skipping, sl, viewer, c), dark) << int(model);
+    EXPECT_NE(shade_points(evaluating, sl, viewer, c), dark) << int(model);
+  }
+}
+
+TEST(PhongBlinn, SkipThresholdIsClampedAndLoweredByTheTestsRoundingMargin) {
+  ShadingMaterial m;
+  skip_specular_at_or_below(m, 0.5);
+  EXPECT_EQ(m.skip_specular_below, static_cast<float>(0.5 * (1.0 - 0x1p-21)));
+  EXPECT_LT(m.skip_specular_below, 0.5f);
+  skip_specular_at_or_below(m, 2.0);
+  EXPECT_LT(m.skip_specular_below, 1.0f);
+  EXPECT_GT(m.skip_specular_below, 0.999f);
+  for (double bad : {-1.0, 0.0, std::nan("")}) {
+    skip_specular_at_or_below(m, bad);
+    EXPECT_EQ(m.skip_specular_below, 0.0f) << bad;
+  }
 }
 
 TEST(PhongBlinn, ExactMethodMatchesDoubleReference) {
