@@ -55,53 +55,6 @@ Case random_points(std::mt19937& rng, int count) {
   return c;
 }
 
-// Max over lanes/channels of |fast - reference| / (1 + |reference|), seen from `eye`.
-double compare_to_reference(const Material& mat, ShadingModel model, float n,
-                            const std::vector<Light>& lights, const Case& c,
-                            glm::vec3 eye = {0.0f, 0.0f, 5.0f}) {
-  MaterialOverrides o;
-  o.has_model = true;
-  o.model = model;
-  o.has_shininess = true;
-  o.shininess = n;
-  const glm::vec3 ambient(0.05f, 0.04f, 0.03f);
-  const ShadingMaterial sm = prepare_material(mat, ambient, o, exact_method());
-  std::vector<ShadingLight> sl;
-  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
-  Viewer viewer;
-  viewer.position = eye;
-  test::ReferenceLighting ref;
-  ref.lights = lights;
-  ref.ambient = glm::dvec3(ambient);
-  ref.exposure = 1.3;
-  ref.eye = glm::dvec3(viewer.position);
-  double worst = 0;
-  for (size_t i = 0; i + 8 <= c.position.size(); i += 8) {
-    alignas(32) float p[3][8], nn[3][8];
-    for (int l = 0; l < 8; ++l)
-      for (int k = 0; k < 3; ++k) {
-        p[k][l] = c.position[i + l][k];
-        nn[k][l] = c.normal[i + l][k];
-      }
-    SurfaceLanes s;
-    for (int k = 0; k < 3; ++k) {
-      s.position[k] = F8::load(p[k]);
-      s.normal[k] = F8::load(nn[k]);
-    }
-    F8 rgb[3];
-    shade_phong_blinn(sm, sl, viewer, s, rgb);
-    for (int l = 0; l < 8; ++l) {
-      test::ReferenceSurface rs;
-      rs.position = glm::dvec3(c.position[i + l]);
-      rs.normal = glm::dvec3(c.normal[i + l]);
-      const glm::dvec3 want = test::reference_shade(mat, model, n, ref, rs);
-      for (int k = 0; k < 3; ++k)
-        worst = std::max(worst, std::abs(rgb[k][l] - want[k]) / (1.0 + std::abs(want[k])));
-    }
-  }
-  return worst;
-}
-
 // Every channel of every lane of `c` shaded by `sm` (c.position.size() a multiple of 8).
 std::vector<float> shade_points(const ShadingMaterial& sm, const std::vector<ShadingLight>& lights,
                                 const Viewer& viewer, const Case& c) {
@@ -126,6 +79,40 @@ std::vector<float> shade_points(const ShadingMaterial& sm, const std::vector<Sha
   return out;
 }
 
+// Max over lanes/channels of |fast - reference| / (1 + |reference|), seen from `eye`.
+double compare_to_reference(const Material& mat, ShadingModel model, float n,
+                            const std::vector<Light>& lights, const Case& c,
+                            glm::vec3 eye = {0.0f, 0.0f, 5.0f}) {
+  MaterialOverrides o;
+  o.has_model = true;
+  o.model = model;
+  o.has_shininess = true;
+  o.shininess = n;
+  const glm::vec3 ambient(0.05f, 0.04f, 0.03f);
+  const ShadingMaterial sm = prepare_material(mat, ambient, o, exact_method());
+  std::vector<ShadingLight> sl;
+  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
+  Viewer viewer;
+  viewer.position = eye;
+  test::ReferenceLighting ref;
+  ref.lights = lights;
+  ref.ambient = glm::dvec3(ambient);
+  ref.exposure = 1.3;
+  ref.eye = glm::dvec3(viewer.position);
+  const std::vector<float> fast = shade_points(sm, sl, viewer, c);  // per batch: 3 x 8 lanes
+  double worst = 0;
+  for (size_t i = 0; i + 8 <= c.position.size(); i += 8)
+    for (int l = 0; l < 8; ++l) {
+      test::ReferenceSurface rs;
+      rs.position = glm::dvec3(c.position[i + l]);
+      rs.normal = glm::dvec3(c.normal[i + l]);
+      const glm::dvec3 want = test::reference_shade(mat, model, n, ref, rs);
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(fast[3 * i + 8 * k + l] - want[k]) / (1.0 + std::abs(want[k])));
+    }
+  return worst;
+}
+
 // Points of a unit sphere's visible half seen from (0, 0, 5), in rows of eight neighbours, as
 // the renderer hands them over (batches that lie wholly outside a highlight are common).
 Case sphere_points(int rows) {
@@ -143,59 +130,65 @@ Case sphere_points(int rows) {
 
 // The shader skips cos^n where the method's zero region (Prepared::zero_below) makes S = 0:
 // the same bits as evaluating everywhere, for both models, several methods and exponents.
-TEST(PhongBlinn, SkippingTheMethodsZeroRegionGivesTheSameBits) {
-  std::mt19937 rng(11);
-  const std::vector<Light> lights = random_lights(rng);
-  std::vector<ShadingLight> sl;
-  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
+// Random lights (random_lights, exposure 1.3) over sphere_points(rows), seen from (0, 0, 5).
+struct SphereView {
+  std::vector<ShadingLight> lights;
   Viewer viewer;
-  viewer.position = {0.0f, 0.0f, 5.0f};
-  const Case c = sphere_points(48);
+  Case points;
+  std::vector<float> shade(const ShadingMaterial& m) const {
+    return shade_points(m, lights, viewer, points);
+  }
+};
+SphereView sphere_view(unsigned seed, int rows) {
+  std::mt19937 rng(seed);
+  SphereView v;
+  for (const Light& l : random_lights(rng)) v.lights.push_back(prepare_light(l, 1.3f));
+  v.viewer.position = {0.0f, 0.0f, 5.0f};
+  v.points = sphere_points(rows);
+  return v;
+}
+
+ShadingMaterial material_for(const Material& mat, ShadingModel model, float n, const char* method) {
+  MaterialOverrides o;
+  o.has_model = o.has_shininess = true;
+  o.model = model;
+  o.shininess = n;
+  return prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method(method));
+}
+
+TEST(PhongBlinn, SkippingTheMethodsZeroRegionGivesTheSameBits) {
+  const SphereView view = sphere_view(11, 48);
   Material mat;
   mat.kd = {0.5f, 0.4f, 0.3f};
   mat.ks = {0.6f, 0.6f, 0.6f};
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn})
     for (const char* name : {"exact", "pow-float", "limit", "limit-k4"})
       for (float n : {8.0f, 64.0f, 1000.0f}) {
-        MaterialOverrides o;
-        o.has_model = o.has_shininess = true;
-        o.model = model;
-        o.shininess = n;
-        const ShadingMaterial skipping = prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method(name));
+        const ShadingMaterial skipping = material_for(mat, model, n, name);
         ShadingMaterial evaluating = skipping;
         evaluating.skip_specular_below = 0.0f;
         SCOPED_TRACE(::testing::Message() << name << " n=" << n << " model=" << int(model));
         // The limit family has a region only where n exceeds its 2^k (limit-k4: 16).
         if (std::string(name).starts_with("limit") && skipping.skip_specular_below == 0.0f) continue;
         ASSERT_GT(skipping.skip_specular_below, 0.0f) << "no zero region stated";
-        EXPECT_EQ(shade_points(skipping, sl, viewer, c), shade_points(evaluating, sl, viewer, c));
+        EXPECT_EQ(view.shade(skipping), view.shade(evaluating));
       }
 }
 
 // What is skipped is S alone: skipping every input below 1 gives the bits of ks = 0, and on
 // these points (which do have highlights) differs from evaluating.
 TEST(PhongBlinn, SkippingEveryInputDropsTheHighlightOnly) {
-  std::mt19937 rng(12);
-  const std::vector<Light> lights = random_lights(rng);
-  std::vector<ShadingLight> sl;
-  for (const Light& l : lights) sl.push_back(prepare_light(l, 1.3f));
-  Viewer viewer;
-  viewer.position = {0.0f, 0.0f, 5.0f};
-  const Case c = sphere_points(40);
+  const SphereView view = sphere_view(12, 40);
   Material mat;
   mat.ks = {0.6f, 0.5f, 0.4f};
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
-    MaterialOverrides o;
-    o.has_model = o.has_shininess = true;
-    o.model = model;
-    o.shininess = 20.0f;
-    const ShadingMaterial evaluating = prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method("pow-float"));
+    const ShadingMaterial evaluating = material_for(mat, model, 20.0f, "pow-float");
     ShadingMaterial skipping = evaluating, no_specular = evaluating;
     skip_specular_at_or_below(skipping, 1.0);
     no_specular.ks = no_specular.ks_tinted = glm::vec3(0.0f);
-    const std::vector<float> dark = shade_points(no_specular, sl, viewer, c);
-    EXPECT_EQ(shade_points(skipping, sl, viewer, c), dark) << int(model);
-    EXPECT_NE(shade_points(evaluating, sl, viewer, c), dark) << int(model);
+    const std::vector<float> dark = view.shade(no_specular);
+    EXPECT_EQ(view.shade(skipping), dark) << int(model);
+    EXPECT_NE(view.shade(evaluating), dark) << int(model);
   }
 }
 
