@@ -177,9 +177,10 @@ ChosenMethods choose_methods(const Scene& scene, const RenderOptions& options,
     if (automatic && shader_n > 0.0) {
       // The highlight tail x^n <= half the tolerance is not shown (S = 0 there, not evaluated).
       // A lane is either skipped or evaluated, so its error is the tail's or the method's.
-      const double tail = 0.5 * options.tolerance / (scale[m] * kLevelsPerLinearUnit);  // inf: no ks
+      // scale 0 (no ks, or unlit): nothing of S shows, all of it is skipped at no error.
+      const double tail = 0.5 * options.tolerance / (scale[m] * kLevelsPerLinearUnit);
       skip_below = tail >= 1.0 ? 1.0 : std::pow(tail, 1.0 / shader_n);
-      bound = std::max(bound, std::pow(skip_below, shader_n) * (scale[m] > 0.0));
+      if (scale[m] > 0.0) bound = std::max(bound, std::pow(skip_below, shader_n));
     }
     out.methods.push_back(pick);
     out.choices.push_back({material_label(scene, m), std::string(pick->name), n, bound,
@@ -368,13 +369,12 @@ PreparedScene::PreparedScene(const Scene& scene, const RenderOptions& options) {
                                     options.height * options.ssaa);
   const ChosenMethods chosen = choose_methods(scene, options, shader.lights);
   const glm::vec3 ambient = scene.ambient;
-  for (size_t m = 0; m < scene.materials.size(); ++m)
-    shader.materials.push_back(
-        prepare_material(scene.materials[m], ambient, options.overrides, *chosen.methods[m]));
   for (size_t m = 0; m < scene.materials.size(); ++m) {
-    ShadingMaterial& material = shader.materials[m];
-    if (chosen.choices[m].skip_below > material.cosn.zero_below)
+    ShadingMaterial material =
+        prepare_material(scene.materials[m], ambient, options.overrides, *chosen.methods[m]);
+    if (chosen.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
       skip_specular_at_or_below(material, chosen.choices[m].skip_below);
+    shader.materials.push_back(std::move(material));
   }
 
   raster::FrameDesc desc;
