@@ -163,17 +163,17 @@ ChosenMethods choose_methods(const Scene& scene, const RenderOptions& options,
     const double n = effective_shininess(scene.materials[m], options.overrides);
     // The exponent the shader hands the method (Blinn: n/2 of (N·H)^2), whose bound is S's.
     const double shader_n = cosn_exponent(effective_model(scene.materials[m], options.overrides), n);
-    const cosn::Method* pick = named;
-    if (automatic) {
-      pick = exact;  // fallback: nothing cheaper is certified
-      for (const cosn::Method* c : candidates) {
-        if (c->prepare(shader_n).bound * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
-          pick = c;
-          break;
-        }
+    const cosn::Method* pick = automatic ? exact : named;  // auto's fallback: nothing cheaper fits
+    double bound = -1.0, skip_below = 0.0;  // bound < 0: pick not prepared yet
+    for (const cosn::Method* c : candidates) {  // empty unless automatic
+      const double b = c->prepare(shader_n).bound;
+      if (b * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
+        pick = c;
+        bound = b;
+        break;
       }
     }
-    double bound = pick->prepare(shader_n).bound, skip_below = 0.0;
+    if (bound < 0.0) bound = pick->prepare(shader_n).bound;
     if (automatic && shader_n > 0.0) {
       // The highlight tail x^n <= half the tolerance is not shown (S = 0 there, not evaluated).
       // A lane is either skipped or evaluated, so its error is the tail's or the method's.

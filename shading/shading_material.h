@@ -18,8 +18,9 @@ struct ShadingMaterial {
   glm::vec3 emissive{0.0f};  // added as is
   bool double_sided = false;
   cosn::Prepared cosn;       // cos^n method prepared for cosn_exponent(model, n)
-  // The shader sets S = 0 without evaluating cos^n for a light whose eight lanes all have their
-  // cos^n input at or below this (shading/phong_blinn.h). Set through skip_specular_at_or_below.
+  // The shader sets S = 0 without evaluating cos^n for a light whose lit lanes (of eight) all
+  // have their cos^n input at or below this (shading/phong_blinn.h). Set through
+  // skip_specular_at_or_below.
   float skip_specular_below = 0.0f;
 };
 
