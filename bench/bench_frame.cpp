@@ -14,8 +14,8 @@
 //                 shade/ of the same scenes: the shade pass alone (FrameStats::shade_seconds)
 //                 of pow-float, auto and schlick drawn in turn in one loop, so that load on the
 //                 machine hits all three alike (issue 5's figure: counter speedup = pow-float /
-//                 auto, floor = pow-float / schlick; each method's fastest frame, the least
-//                 disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of
+//                 auto, floor = pow-float / schlick, ceiling = pow-float / the pass with no
+//                 highlight at all; each method's fastest frame, the least disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of
 //                 a sphere's visible half, ns per eight lanes (the shader without interpolation)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
@@ -140,13 +140,20 @@ void add(const Config& c, bool redraw = false) {
 // shade/...: the shade pass of pow-float (the fastest exact pow), auto and schlick (the floor),
 // each prepared once and drawn in turn every iteration. Per method the fastest shade pass of
 // all iterations (ms): on a shared machine the least disturbed frame is the repeatable figure.
+//
+// The fourth pass, no_highlight, is the same scene with ks = 0 under auto, which then skips every
+// cos^n (nothing of S can show): the stage's fixed part (interpolation, the sample lists, N, V,
+// N·L per light), the least any cos^n method could cost. Counter ceiling = pow-float /
+// no_highlight is the most that any method can gain over the exact path here.
 void run_shade_pass(benchmark::State& state, Config c) {
   const Scene& scene = cached_scene(c.scene, c.lights);
-  const std::vector<std::string> methods = {"pow-float", "auto", "schlick"};
+  Scene no_highlight = scene;
+  for (Material& m : no_highlight.materials) m.ks = m.ks_tinted = glm::vec3(0.0f);
+  const std::vector<std::string> methods = {"pow-float", "auto", "schlick", "auto"};
   std::vector<std::unique_ptr<PreparedScene>> prepared;
-  for (const std::string& m : methods) {
-    c.cosn = m;
-    prepared.push_back(std::make_unique<PreparedScene>(scene, options_of(c)));
+  for (size_t m = 0; m < methods.size(); ++m) {
+    c.cosn = methods[m];
+    prepared.push_back(std::make_unique<PreparedScene>(m == 3 ? no_highlight : scene, options_of(c)));
   }
   std::vector<uint8_t> pixels;
   const raster::Target target = rgba8_target(c, pixels);
@@ -160,8 +167,10 @@ void run_shade_pass(benchmark::State& state, Config c) {
   state.counters["pow_float_ms"] = fastest[0] * 1e3;
   state.counters["auto_ms"] = fastest[1] * 1e3;
   state.counters["schlick_ms"] = fastest[2] * 1e3;
+  state.counters["no_highlight_ms"] = fastest[3] * 1e3;
   state.counters["speedup"] = fastest[0] / fastest[1];
   state.counters["floor"] = fastest[0] / fastest[2];
+  state.counters["ceiling"] = fastest[0] / fastest[3];
   std::string label;
   for (const MaterialChoice& m : prepared[1]->materials())
     if (label.find(m.method) == std::string::npos) label += (label.empty() ? "" : ",") + m.method;

@@ -85,6 +85,25 @@ TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
   for (const MaterialChoice& c : choose_cosn_methods(scene, o)) EXPECT_EQ(c.skip_below, 0.0) << c.material;
 }
 
+// A material with no specular (ks = 0, nothing tinted) shows nothing of S: auto skips all of it
+// (skip_below 1, so the shader never evaluates cos^n for it) and reports no error, and the image
+// is the exact render's, bit for bit (ks·S = 0 whatever S). bench_frame's shade/ ceiling, the
+// shade pass with no cos^n at all, is this scene.
+TEST(CosnAuto, MaterialsWithoutSpecularSkipTheWholeHighlightAtNoError) {
+  Scene scene = builtin_scene("default");
+  for (Material& m : scene.materials) m.ks = m.ks_tinted = glm::vec3(0.0f);
+  RenderOptions o;
+  o.width = 320;
+  o.height = 180;
+  std::vector<MaterialChoice> choices;
+  EXPECT_EQ(auto_vs_exact(scene, o, &choices), 0);
+  ASSERT_EQ(choices.size(), scene.materials.size());
+  for (const MaterialChoice& c : choices) {
+    EXPECT_EQ(c.skip_below, 1.0) << c.material;
+    EXPECT_EQ(c.bound_levels, 0.0) << c.material;
+  }
+}
+
 TEST(CosnAuto, EverySharedModelStaysWithinOneLevelOfExact) {
   SPECULA_REQUIRE_MODELS();
   int models = 0;
