@@ -12,11 +12,12 @@
 //                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float, auto and
 //                 schlick (the cheapest method: the floor of the shading stage);
 //                 shade/ of the same scenes: the shade pass alone (FrameStats::shade_seconds)
-//                 of pow-float, auto and schlick drawn in turn in one loop, so that load on the
-//                 machine hits all three alike (issue 5's figure: counter speedup = pow-float /
-//                 auto, floor = pow-float / schlick, ceiling = pow-float / the pass with no
-//                 highlight at all; each method's fastest frame, the least disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of
-//                 a sphere's visible half, ns per eight lanes (the shader without interpolation)
+//                 of pow-float, auto, schlick and no highlight (ks = 0) drawn in turn in one
+//                 loop, so that load on the machine hits all four alike (issue 5's figure:
+//                 counter speedup = pow-float / auto, floor = pow-float / schlick, ceiling =
+//                 pow-float / no highlight; each pass's fastest frame, the least disturbed
+//                 one); and shader/: shade_phong_blinn alone on eight-lane batches of a
+//                 sphere's visible half, ns per eight lanes (the shader without interpolation)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
 //                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
@@ -30,6 +31,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "raster/pipeline.h"
@@ -149,17 +151,18 @@ void run_shade_pass(benchmark::State& state, Config c) {
   const Scene& scene = cached_scene(c.scene, c.lights);
   Scene no_highlight = scene;
   for (Material& m : no_highlight.materials) m.ks = m.ks_tinted = glm::vec3(0.0f);
-  const std::vector<std::string> methods = {"pow-float", "auto", "schlick", "auto"};
+  const std::pair<const char*, const Scene*> passes[] = {
+      {"pow-float", &scene}, {"auto", &scene}, {"schlick", &scene}, {"auto", &no_highlight}};
   std::vector<std::unique_ptr<PreparedScene>> prepared;
-  for (size_t m = 0; m < methods.size(); ++m) {
-    c.cosn = methods[m];
-    prepared.push_back(std::make_unique<PreparedScene>(m == 3 ? no_highlight : scene, options_of(c)));
+  for (const auto& [cosn, pass_scene] : passes) {
+    c.cosn = cosn;
+    prepared.push_back(std::make_unique<PreparedScene>(*pass_scene, options_of(c)));
   }
   std::vector<uint8_t> pixels;
   const raster::Target target = rgba8_target(c, pixels);
-  std::vector<double> fastest(methods.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> fastest(prepared.size(), std::numeric_limits<double>::infinity());
   for (auto _ : state) {
-    for (size_t m = 0; m < methods.size(); ++m) {
+    for (size_t m = 0; m < prepared.size(); ++m) {
       fastest[m] = std::min(fastest[m], prepared[m]->render(target).stats.shade_seconds);
       benchmark::DoNotOptimize(pixels.data());
     }
