@@ -14,8 +14,8 @@ namespace specula::raster {
 // Plane floats [0, count) of eight lanes' triangles, one F8 per float of a plane record (stride
 // floats, a multiple of 8 >= count): broadcast when every lane has the same triangle (big
 // triangles), else each lane's record read with plain loads and transposed eight floats at a
-// time — a gather per float costs about four times as much. Same values either way, so the results are identical. kCount >= 0 fixes
-// count at compile time (the loops unroll).
+// time — a gather per float costs about four times as much. Same values either way, so the
+// results are identical. kCount >= 0 fixes count at compile time (the loops unroll).
 template <int kCount = -1>
 inline void fetch_planes(const float* planes, int stride, int count, I8 slot,
                          F8* out /* round_up(count, 8) */) {

@@ -128,8 +128,6 @@ Case sphere_points(int rows) {
   return c;
 }
 
-// The shader skips cos^n where the method's zero region (Prepared::zero_below) makes S = 0:
-// the same bits as evaluating everywhere, for both models, several methods and exponents.
 // Random lights (random_lights, exposure 1.3) over sphere_points(rows), seen from (0, 0, 5).
 struct SphereView {
   std::vector<ShadingLight> lights;
@@ -156,6 +154,8 @@ ShadingMaterial material_for(const Material& mat, ShadingModel model, float n, c
   return prepare_material(mat, glm::vec3(0.05f), o, *cosn::find_method(method));
 }
 
+// The shader skips cos^n where the method's zero region (Prepared::zero_below) makes S = 0:
+// the same bits as evaluating everywhere, for both models, several methods and exponents.
 TEST(PhongBlinn, SkippingTheMethodsZeroRegionGivesTheSameBits) {
   const SphereView view = sphere_view(11, 48);
   Material mat;
