@@ -31,7 +31,7 @@
 #include "apps/python_script.h"
 #include "apps/scene_argument.h"
 #include "apps/staging_folder.h"
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 
 namespace specula::cli {
 namespace {
@@ -115,7 +115,7 @@ struct Timed {
   std::vector<double> wall_ms, shade_share;
 };
 
-Timed render_timed(const Scene& scene, const RenderOptions& options, int repeat) {
+Timed render_timed(const Scene& scene, const FrameOptions& options, int repeat) {
   Timed t;
   t.image = render_rgba8(scene, options);  // warm-up; its image is the one compared
   for (int i = 0; i < repeat; ++i) {
@@ -146,7 +146,7 @@ void run_profile(const ProfileArgs& a) {
   const std::vector<std::string> methods = profiled_methods(a.methods);
   const Scene scene = load_scene_argument(a.scene, a.scene_index);
 
-  RenderOptions base;
+  FrameOptions base;
   base.width = a.width;
   base.height = a.height;
   base.threads = a.threads;
@@ -158,7 +158,7 @@ void run_profile(const ProfileArgs& a) {
     else throw Failure("--model '" + a.model + "': use phong or blinn");
   }
   try {
-    validate_render_options(scene, base);
+    validate_frame_options(scene, base);
   } catch (const std::invalid_argument& e) {
     throw Failure(e.what());
   }
@@ -174,7 +174,7 @@ void run_profile(const ProfileArgs& a) {
   Row worst;
   worst.max_diff = -1;
   for (const double n : ns) {
-    RenderOptions options = base;
+    FrameOptions options = base;
     options.overrides.shininess = static_cast<float>(n);
     options.cosn = "exact";
     const Timed exact = render_timed(scene, options, a.repeat);

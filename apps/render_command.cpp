@@ -12,7 +12,7 @@
 #include "apps/image_output.h"
 #include "apps/output_path.h"
 #include "apps/scene_argument.h"
-#include "raster/pipeline.h"
+#include "renderer/scene_frame.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_summary.h"
 
@@ -37,8 +37,8 @@ struct RenderArgs {
   bool stats = false;
 };
 
-RenderOptions to_options(const RenderArgs& a) {
-  RenderOptions o;
+FrameOptions to_options(const RenderArgs& a) {
+  FrameOptions o;
   o.width = a.width;
   o.height = a.height;
   o.ssaa = a.ssaa;
@@ -70,9 +70,9 @@ void print_choices(const std::vector<MaterialChoice>& choices) {
 }
 
 void run_render(const RenderArgs& a) {
-  const RenderOptions options = to_options(a);
+  const FrameOptions options = to_options(a);
   try {
-    validate_render_options(options);  // before loading: bad values fail fast
+    validate_frame_options(options);  // before loading: bad values fail fast
   } catch (const std::invalid_argument& e) {
     throw Failure(e.what());
   }
@@ -83,7 +83,7 @@ void run_render(const RenderArgs& a) {
   }
   Scene scene = load_scene_argument(a.scene, a.scene_index);
   try {
-    validate_render_options(scene, options);
+    validate_frame_options(scene, options);
   } catch (const std::invalid_argument& e) {
     throw Failure(e.what());
   }

@@ -34,7 +34,7 @@
 #include <utility>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/scene_frame.h"
 #include "scene/builtin_scenes.h"
 #include "shading/phong_blinn.h"
 
@@ -73,8 +73,8 @@ struct Config {
   std::string cosn;
 };
 
-RenderOptions options_of(const Config& c) {
-  RenderOptions o;
+FrameOptions options_of(const Config& c) {
+  FrameOptions o;
   o.width = c.width;
   o.height = c.height;
   o.threads = 1;
@@ -100,7 +100,7 @@ raster::Target rgba8_target(const Config& c, std::vector<uint8_t>& pixels) {
 // (raster + shading + resolve only) — the low-noise way to time the shading stage.
 void run_frame(benchmark::State& state, Config c, bool redraw) {
   const Scene& scene = cached_scene(c.scene, c.lights);
-  const RenderOptions o = options_of(c);
+  const FrameOptions o = options_of(c);
   std::unique_ptr<PreparedScene> prepared;
   if (redraw) prepared = std::make_unique<PreparedScene>(scene, o);
   std::vector<uint8_t> pixels;

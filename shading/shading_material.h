@@ -31,7 +31,7 @@ struct ShadingMaterial {
 // covers its roundings, so no lane whose x exceeds `below` is skipped.
 void skip_specular_at_or_below(ShadingMaterial& m, double below);
 
-// Overrides from the command line / RenderOptions; unset fields keep the material's values.
+// Overrides from the command line / FrameOptions; unset fields keep the material's values.
 struct MaterialOverrides {
   bool has_model = false;
   ShadingModel model = ShadingModel::blinn;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_import.h"
 #include "tests/support/paths.h"
@@ -27,7 +27,7 @@ int max_difference(const Rgba8Image& a, const Rgba8Image& b) {
 }
 
 // Renders with exact and with auto; returns the max 8-bit difference; records auto's choices.
-int auto_vs_exact(const Scene& scene, RenderOptions o, std::vector<MaterialChoice>* choices = nullptr) {
+int auto_vs_exact(const Scene& scene, FrameOptions o, std::vector<MaterialChoice>* choices = nullptr) {
   o.cosn = "exact";
   const Rgba8Image exact = render_rgba8(scene, o);
   o.cosn = "auto";
@@ -40,7 +40,7 @@ int auto_vs_exact(const Scene& scene, RenderOptions o, std::vector<MaterialChoic
 TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
   const Scene scene = builtin_scene("default");
   for (const char* model : {"phong", "blinn"}) {
-    RenderOptions o;
+    FrameOptions o;
     o.width = 640;
     o.height = 360;
     o.overrides.has_model = true;
@@ -60,7 +60,7 @@ TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
 // within half the tolerance (bound_levels / bound is the material's levels per unit of S).
 TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
   const Scene scene = builtin_scene("default");
-  RenderOptions o;
+  FrameOptions o;
   o.cosn = "auto";
   for (double tolerance : {1.0, 0.25}) {
     o.tolerance = tolerance;
@@ -92,7 +92,7 @@ TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
 TEST(CosnAuto, MaterialsWithoutSpecularSkipTheWholeHighlightAtNoError) {
   Scene scene = builtin_scene("default");
   for (Material& m : scene.materials) m.ks = m.ks_tinted = glm::vec3(0.0f);
-  RenderOptions o;
+  FrameOptions o;
   o.width = 320;
   o.height = 180;
   std::vector<MaterialChoice> choices;
@@ -112,7 +112,7 @@ TEST(CosnAuto, EverySharedModelStaysWithinOneLevelOfExact) {
     if (p.extension() != ".gltf" || p.parent_path().filename() != "glTF") continue;
     std::vector<std::string> warnings;
     const Scene scene = import_gltf(p, GltfImportOptions{}, warnings);
-    RenderOptions o;
+    FrameOptions o;
     o.width = 160;
     o.height = 120;
     EXPECT_LE(auto_vs_exact(scene, o), 1) << p.filename();

@@ -2,7 +2,7 @@
 // features each model exists to test show in the image. Small images (320x240) keep it quick.
 // Where a test needs exact pixel counts it uses an orthographic camera with a whole number of
 // pixels per world unit, so that the expected coverage follows from the geometry.
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 #include "scene/gltf_import.h"
 #include "tests/support/paths.h"
 
@@ -27,8 +27,8 @@ Scene load(const std::string& relative, int scene = -1) {
   return import_gltf(test::model_path(relative), options, warnings);
 }
 
-RenderOptions small(int threads = 1, int camera = -1) {
-  RenderOptions o;
+FrameOptions small(int threads = 1, int camera = -1) {
+  FrameOptions o;
   o.width = kWidth;
   o.height = kHeight;
   o.threads = threads;
@@ -64,7 +64,7 @@ struct FloatImage {
   }
 };
 
-FloatImage render_float(const Scene& scene, const RenderOptions& options) {
+FloatImage render_float(const Scene& scene, const FrameOptions& options) {
   FloatImage img;
   img.rgba.assign(size_t(options.width) * size_t(options.height) * 4, -1.0f);
   raster::Target target;

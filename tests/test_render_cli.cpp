@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 #include "scene/builtin_scenes.h"
 #include "tests/support/cli_fixture.h"
 
@@ -99,7 +99,7 @@ TEST_F(RenderCli, ExistingFileIsUntouchedOnError) {
 
 TEST(RenderThreads, BytesDoNotDependOnTheThreadCount) {
   const Scene scene = builtin_scene("default");
-  RenderOptions o;
+  FrameOptions o;
   o.width = 320;
   o.height = 180;
   o.ssaa = 2;

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/scene_frame.h"
 #include "scene/builtin_scenes.h"
 
 namespace specula {
@@ -29,7 +29,7 @@ Scene one_sphere(ShadingModel model) {
 }
 
 // The pixel with the largest red value of a float render.
-glm::ivec2 brightest_pixel(const Scene& scene, const RenderOptions& o) {
+glm::ivec2 brightest_pixel(const Scene& scene, const FrameOptions& o) {
   std::vector<float> rgba(static_cast<size_t>(o.width) * o.height * 4);
   raster::Target t;
   t.format = raster::Target::Format::rgba32f_linear;
@@ -53,7 +53,7 @@ TEST(RenderHighlights, LightAtTheEyePutsTheHighlightAtTheCentrePixel) {
     l.position = {0.0f, 0.0f, 4.0f};
     l.intensity = 9.0f;
     s.lights.push_back(l);
-    RenderOptions o;
+    FrameOptions o;
     o.width = o.height = 161;  // odd: the image centre is the centre of pixel (80, 80)
     EXPECT_EQ(brightest_pixel(s, o), glm::ivec2(80, 80)) << (model == ShadingModel::phong ? "phong" : "blinn");
   }
@@ -76,7 +76,7 @@ TEST(RenderHighlights, PhongHighlightSitsWhereReflectionMeetsTheViewer) {
   l.direction = -to_light;
   l.intensity = 1.0f;
   s.lights.push_back(l);
-  RenderOptions o;
+  FrameOptions o;
   o.width = o.height = 241;
   const glm::vec3 n = glm::normalize(to_light + glm::vec3(0.0f, 0.0f, 1.0f));
   // Pixel centres: x_world = (px + 0.5) / 241 * 2.4 - 1.2; y flips.

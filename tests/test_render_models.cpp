@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 #include "scene/gltf_import.h"
 #include "tests/support/paths.h"
 #include "tests/support/reference_renderer.h"
@@ -41,7 +41,7 @@ TEST(RenderModels, ExactIsWithinOneLevelOfReferenceAndAutoOfExact) {
   for (const std::filesystem::path& file : models) {
     std::vector<std::string> warnings;
     const Scene scene = import_gltf(file, GltfImportOptions{}, warnings);
-    RenderOptions o;
+    FrameOptions o;
     o.width = 160;
     o.height = 120;
     const Rgba8Image exact = render_rgba8(scene, o);

@@ -8,15 +8,15 @@
 #include <map>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/rgba8_image.h"
 #include "scene/builtin_scenes.h"
 #include "tests/support/reference_renderer.h"
 
 namespace specula {
 namespace {
 
-RenderOptions small_default(ShadingModel model) {
-  RenderOptions o;
+FrameOptions small_default(ShadingModel model) {
+  FrameOptions o;
   o.width = 640;
   o.height = 360;
   o.overrides.has_model = true;
@@ -38,7 +38,7 @@ const test::ReferenceImage& reference_for(ShadingModel model) {
 TEST(RenderReference, ExactMethodIsWithinOneLevelOfTheDoubleReference) {
   const Scene scene = builtin_scene("default");
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
-    RenderOptions o = small_default(model);
+    FrameOptions o = small_default(model);
     o.cosn = "exact";
     const Rgba8Image fast = render_rgba8(scene, o);
     EXPECT_LE(test::max_level_difference(reference_for(model), fast.pixels), 1) << name_of(model);
@@ -63,7 +63,7 @@ TEST(RenderReference, ExactMethodIsWithinOneLevelWithSsaaAndAnOrthographicCamera
   scene.cameras.push_back(ortho);
   for (const int camera : {0, 1}) {
     for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
-      RenderOptions o = small_default(model);
+      FrameOptions o = small_default(model);
       o.width = 320;
       o.height = 180;
       o.ssaa = camera == 0 ? 2 : 1;
@@ -84,7 +84,7 @@ TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
   const Scene scene = builtin_scene("default");
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
     for (const cosn::Method* method : cosn::all_methods()) {
-      RenderOptions o = small_default(model);
+      FrameOptions o = small_default(model);
       o.cosn = std::string(method->name);
       const Rgba8Image fast = render_rgba8(scene, o);
       double allowed = 0;
@@ -99,10 +99,10 @@ TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
 
 TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
   const Scene scene = builtin_scene("default");
-  RenderOptions exact;
+  FrameOptions exact;
   exact.width = 640;
   exact.height = 360;
-  RenderOptions automatic = exact;
+  FrameOptions automatic = exact;
   automatic.cosn = "auto";
   automatic.tolerance = 1.0;
   const Rgba8Image a = render_rgba8(scene, exact), b = render_rgba8(scene, automatic);
@@ -114,7 +114,7 @@ TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
 
 TEST(RenderReference, DefaultSceneDoesNotClipAndEverySphereIsDistinct) {
   const Scene scene = builtin_scene("default");
-  RenderOptions o;
+  FrameOptions o;
   o.width = 640;
   o.height = 360;
   const Rgba8Image img = render_rgba8(scene, o);

@@ -27,8 +27,8 @@ glm::dvec4 vertex_color(const Mesh& mesh, uint32_t v) {
 
 }  // namespace
 
-ReferenceImage reference_render(const Scene& scene, const RenderOptions& options) {
-  validate_render_options(scene, options);
+ReferenceImage reference_render(const Scene& scene, const FrameOptions& options) {
+  validate_frame_options(scene, options);
   const FrameCamera camera = frame_camera(scene, options);
   const int sw = options.width * options.ssaa, sh = options.height * options.ssaa;
   std::vector<VisibleSample> visible(static_cast<size_t>(sw) * sh);

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "raster/pipeline.h"
+#include "renderer/scene_frame.h"
 #include "scene/scene.h"
 
 namespace specula::test {
@@ -21,7 +21,7 @@ struct ReferenceImage {
 };
 
 // Uses options.width/height/ssaa/camera/overrides/exposure/background; ignores cosn and threads.
-ReferenceImage reference_render(const Scene& scene, const RenderOptions& options);
+ReferenceImage reference_render(const Scene& scene, const FrameOptions& options);
 
 // Max over pixels and RGB channels of |round(reference) - fast| (fast: RGBA8).
 int max_level_difference(const ReferenceImage& reference, const std::vector<uint8_t>& rgba8);

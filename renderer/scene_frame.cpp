@@ -1,0 +1,211 @@
+// Scene -> frame: stage 1 of a Scene, and the tile loop of stages 2-4 (see
+// renderer/scene_frame.h).
+#include "renderer/scene_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+
+#include "shading/lanes.h"
+
+namespace specula {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool scene_has_vertex_colors(const Scene& scene) {
+  for (const Instance& inst : scene.instances)
+    if (!scene.meshes[inst.mesh].colors.empty()) return true;
+  return false;
+}
+
+bool same_desc(const raster::FrameDesc& a, const raster::FrameDesc& b) {
+  return a.width == b.width && a.height == b.height && a.ssaa == b.ssaa &&
+         a.num_varyings == b.num_varyings && a.needs_derivatives == b.needs_derivatives &&
+         a.far_plane == b.far_plane && a.background == b.background;
+}
+
+void check_scene_indices(const Scene& scene) {
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& inst = scene.instances[i];
+    if (inst.mesh >= scene.meshes.size())
+      throw std::invalid_argument("instance " + std::to_string(i) + " names mesh " +
+                                  std::to_string(inst.mesh) + ", which does not exist");
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    if (mesh.material >= scene.materials.size())
+      throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " names material " +
+                                  std::to_string(mesh.material) + ", which does not exist");
+    if (mesh.normals.size() != mesh.positions.size())
+      throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
+                                  std::to_string(mesh.normals.size()) + " normals for " +
+                                  std::to_string(mesh.positions.size()) + " positions");
+    if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
+      throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
+                                  std::to_string(mesh.colors.size()) + " colours for " +
+                                  std::to_string(mesh.positions.size()) + " positions");
+  }
+}
+
+}  // namespace
+
+struct SceneFrame::Workers {
+  std::vector<raster::TileWorker> tiles;  // one per pool worker
+};
+
+SceneFrame::SceneFrame() : workers_(std::make_unique<Workers>()) {}
+SceneFrame::~SceneFrame() = default;
+SceneFrame::SceneFrame(SceneFrame&&) noexcept = default;
+SceneFrame& SceneFrame::operator=(SceneFrame&&) noexcept = default;
+
+int SceneFrame::tile_rows_in_pixels() const { return raster::kTileSize / frame_->desc().ssaa; }
+
+void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
+  const Clock::time_point start = Clock::now();
+  validate_frame_options(scene, options);
+  check_scene_indices(scene);
+  // Setup runs FTZ+DAZ like the render threads (DESIGN.md floating-point mode).
+  ScopedFlushDenormals ftz;
+  const FrameCamera camera = frame_camera(scene, options);
+
+  SceneShader& shader = shader_;
+  shader.lights = prepare_frame_lights(scene, options);
+  shader.viewer = camera.viewer;
+  const bool rebuild_position = !camera.viewer.orthographic;
+  shader.layout = varying_layout(rebuild_position, scene_has_vertex_colors(scene));
+  shader.from_w = {};
+  if (rebuild_position)
+    shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
+                                    options.height * options.ssaa);
+  ChosenMethods chosen = choose_methods(scene, options, shader.lights);
+  shader.materials.clear();
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    ShadingMaterial material =
+        prepare_material(scene.materials[m], scene.ambient, options.overrides, *chosen.methods[m]);
+    if (chosen.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
+      skip_specular_at_or_below(material, chosen.choices[m].skip_below);
+    shader.materials.push_back(std::move(material));
+  }
+
+  raster::FrameDesc desc;
+  desc.width = options.width;
+  desc.height = options.height;
+  desc.ssaa = options.ssaa;
+  desc.num_varyings = shader.layout.count;
+  desc.far_plane = camera.far_plane;
+  desc.background = options.background;
+  if (frame_ && same_desc(frame_->desc(), desc))
+    frame_->reset();
+  else
+    frame_.emplace(desc);
+
+  RenderResult& result = prepared_;
+  result = RenderResult{};
+  result.width = options.width;
+  result.height = options.height;
+  result.materials = std::move(chosen.choices);
+
+  const Clock::time_point vertex_start = Clock::now();
+  vertices_.resize(scene.instances.size());
+  shader.draws.clear();
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& inst = scene.instances[i];
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    const Material& mat = scene.materials[mesh.material];
+    DrawShading d;
+    d.material = mesh.material;
+    d.flip_back_normals = mat.double_sided;
+    d.alpha = mat.alpha;
+    d.alpha_cutoff = mat.alpha_cutoff;
+    const bool mask = mat.alpha_mode == AlphaMode::mask;
+    if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
+    d.discard_by_alpha = mask && !mesh.colors.empty();
+    transform_instance(mesh, inst.world, clip_from_object(camera, inst), shader.layout,
+                       vertices_[i]);
+    raster::DrawInput draw;
+    draw.positions = vertices_[i].clip;
+    draw.varyings = vertices_[i].varyings;
+    draw.indices = mesh.indices;
+    draw.cull = mat.double_sided ? raster::CullMode::none : raster::CullMode::back;
+    draw.front_ccw = glm::determinant(glm::mat3(inst.world)) >= 0.0f;
+    draw.draw_id = static_cast<uint32_t>(shader.draws.size());
+    draw.needs_discard = d.discard_by_alpha;
+    shader.draws.push_back(d);
+    frame_->add_draw(draw);
+  }
+  result.vertex_seconds = seconds_since(vertex_start);
+  frame_->prepare();
+  result.stats = frame_->stats();
+  result.wall_seconds = seconds_since(start);
+}
+
+RenderResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, TileRows rows,
+                              const std::atomic<bool>* cancel) const {
+  const Clock::time_point start = Clock::now();
+  const raster::Frame& frame = *frame_;
+  const int tile_rows = tile_rows_in_pixels();
+  const int first_tile_row = std::max(rows.first_row, 0) / tile_rows;
+  const int end_tile_row =
+      std::min(frame.tiles_y(), (std::min(rows.end_row, frame.desc().height) + tile_rows - 1) / tile_rows);
+  const int first = first_tile_row * frame.tiles_x();
+  const int last = std::max(first, end_tile_row * frame.tiles_x());
+  std::vector<raster::TileWorker>& tile_workers = workers_->tiles;
+  if (static_cast<int>(tile_workers.size()) < pool.size()) tile_workers.resize(pool.size());
+  for (raster::TileWorker& w : tile_workers) w.reset_stats();
+  // Tiles are independent (per-tile state only), so the bytes do not depend on which worker
+  // takes which tile.
+  std::atomic<int> next{first};
+  std::atomic<bool> stopped{false};
+  std::exception_ptr failure;  // the first exception of any worker, rethrown on this thread
+  std::mutex failure_mutex;
+  pool.run([&](int w) {
+    try {
+      for (int t = next.fetch_add(1); t < last; t = next.fetch_add(1)) {
+        if (stopped.load(std::memory_order_relaxed) ||
+            (cancel && cancel->load(std::memory_order_relaxed))) {
+          stopped.store(true, std::memory_order_relaxed);
+          return;
+        }
+        frame.render_tiles(shader_, target, t, t + 1, tile_workers[w]);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stopped.store(true, std::memory_order_relaxed);
+    }
+  });
+  if (failure) std::rethrow_exception(failure);
+  RenderResult result = prepared_;
+  result.stats.setup_seconds = 0;
+  result.vertex_seconds = 0;
+  for (int w = 0; w < pool.size(); ++w) result.stats += tile_workers[w].stats();
+  result.cancelled = stopped.load();
+  result.wall_seconds = seconds_since(start);
+  return result;
+}
+
+PreparedScene::PreparedScene(const Scene& scene, const FrameOptions& options) {
+  frame_.prepare(scene, options);
+  pool_ = std::make_unique<WorkerPool>(
+      std::min(options.threads, std::max(frame_.frame().num_tiles(), 1)));
+}
+
+RenderResult PreparedScene::render(const raster::Target& target) const {
+  return frame_.draw(target, *pool_);
+}
+
+RenderResult render_scene(const Scene& scene, const FrameOptions& options,
+                          const raster::Target& target) {
+  const PreparedScene prepared(scene, options);
+  RenderResult result = prepared.render(target);
+  result.stats.setup_seconds = prepared.prepared().stats.setup_seconds;
+  result.vertex_seconds = prepared.prepared().vertex_seconds;
+  result.wall_seconds += prepared.prepared().wall_seconds;
+  return result;
+}
+
+}  // namespace specula

@@ -1,0 +1,96 @@
+// A Scene prepared for drawing: cameras, lights, the cos^n method per material, the vertex pass,
+// triangle setup and binning (stage 1 of raster/frame.h). draw() then runs stages 2-4 (raster,
+// shade, resolve) on a pool of workers, and may be called again to redraw.
+//
+// Reuse: prepare() again (same or another scene and options) keeps every allocation it can; a
+// second prepare at the same size and scene topology (meshes, instances, materials and lights
+// may change their values, not their counts) allocates nothing beyond what the first did.
+// Keeps no reference to the Scene after prepare() returns.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "raster/frame.h"
+#include "renderer/cosn_choice.h"
+#include "renderer/frame_camera.h"
+#include "renderer/frame_options.h"
+#include "renderer/scene_shader.h"
+#include "renderer/vertex_pass.h"
+#include "renderer/worker_pool.h"
+#include "scene/scene.h"
+
+namespace specula {
+
+struct RenderResult {
+  raster::FrameStats stats;       // counters; stage times are summed over threads
+  double vertex_seconds = 0;      // vertex transform (part of "setup" in reports)
+  double wall_seconds = 0;        // the whole call
+  std::vector<MaterialChoice> materials;
+  int width = 0, height = 0;
+  bool cancelled = false;         // draw() stopped early: some tiles were not drawn
+};
+
+// Which tiles draw() renders: those whose pixel rows intersect [first_row, end_row) (a band of
+// the image; the target's Target::first_row must be the band's first tile row's first pixel row).
+struct TileRows {
+  int first_row = 0;
+  int end_row = 1 << 30;
+};
+
+class SceneFrame {
+ public:
+  SceneFrame();
+  ~SceneFrame();
+  SceneFrame(SceneFrame&&) noexcept;
+  SceneFrame& operator=(SceneFrame&&) noexcept;
+
+  // Stage 1. Throws std::invalid_argument on bad options or scene indices; nothing is kept then.
+  void prepare(const Scene& scene, const FrameOptions& options);
+
+  // Stages 2-4 for the tiles of `rows` into `target`, on every worker of `pool`. Stops between
+  // tiles once `cancel` reads true (result.cancelled). Not to be called concurrently on one
+  // SceneFrame. Stats and times of this draw only (setup 0).
+  RenderResult draw(const raster::Target& target, WorkerPool& pool, TileRows rows = {},
+                    const std::atomic<bool>* cancel = nullptr) const;
+
+  const std::vector<MaterialChoice>& materials() const { return prepared_.materials; }
+  const RenderResult& prepared() const { return prepared_; }  // setup counters and times
+  const raster::Frame& frame() const { return *frame_; }
+  // Pixel rows of one tile row.
+  int tile_rows_in_pixels() const;
+
+ private:
+  struct Workers;
+  SceneShader shader_;
+  std::optional<raster::Frame> frame_;
+  std::vector<InstanceVertices> vertices_;
+  std::unique_ptr<Workers> workers_;  // per-worker tile scratch, reused
+  RenderResult prepared_;
+};
+
+// A scene prepared once and drawn with its own threads (options.threads): for tests, the
+// command line and benchmarks. Throws std::invalid_argument on bad options; nothing is drawn then.
+class PreparedScene {
+ public:
+  PreparedScene(const Scene& scene, const FrameOptions& options);
+  // Draws every tile into `target` (options.width x options.height pixels of target.format,
+  // owned by the caller). Not to be called concurrently on one PreparedScene.
+  RenderResult render(const raster::Target& target) const;
+  const std::vector<MaterialChoice>& materials() const { return frame_.materials(); }
+  const RenderResult& prepared() const { return frame_.prepared(); }
+
+ private:
+  SceneFrame frame_;
+  std::unique_ptr<WorkerPool> pool_;
+};
+
+// Prepares and draws `scene` into `target` (options.width x options.height pixels of
+// target.format, owned by the caller). Throws std::invalid_argument on bad options; nothing is
+// written then.
+RenderResult render_scene(const Scene& scene, const FrameOptions& options,
+                          const raster::Target& target);
+
+}  // namespace specula

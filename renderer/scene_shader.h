@@ -1,0 +1,113 @@
+// The adapter between the rasterizer's PixelBatch (raster/pixel_batch.h) and the Phong/Blinn
+// shader (shading/phong_blinn.h): which varying holds what, the world position rebuilt from w
+// under a perspective camera, per-draw material and alpha rules.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/pixel_batch.h"
+#include "shading/lanes.h"
+#include "shading/phong_blinn.h"
+#include "shading/shading_light.h"
+#include "shading/shading_material.h"
+
+namespace specula {
+
+// Varying layout per vertex (floats): world position (orthographic cameras only), world normal,
+// then RGBA vertex colour when any mesh of the scene has colours. Under a perspective camera the
+// shader rebuilds the world position from the sample and its w (PositionFromW): three varyings
+// fewer to set up, fetch and interpolate.
+struct VaryingLayout {
+  int position = -1;  // first float of the world position; -1: rebuilt from w
+  int normal = 0;
+  int color = -1;     // first float of RGBA; -1: no colours
+  int count = 3;
+};
+
+inline VaryingLayout varying_layout(bool position_from_w, bool has_colors) {
+  VaryingLayout l;
+  if (!position_from_w) l.position = 0, l.normal = 3;
+  l.count = l.normal + 3;
+  if (has_colors) l.color = l.count, l.count += 4;
+  return l;
+}
+
+// The world position of a sample under a perspective projection, from its sample-grid centre
+// (xs, ys) and its clip w:  p = eye + w·(g0 + gx·xs + gy·ys).
+// Why: with rows m0, m1, m3 of clip_from_world (xyz parts R, w column t), a world point X has
+// x_clip = xn·w, y_clip = yn·w, w_clip = w, i.e. R·X = w·(xn, yn, 1) − t, with the viewport's
+// xn = 2·xs/Ws − 1, yn = 1 − 2·ys/Hs (raster/snap.h; Ws, Hs: the sample grid). So
+// X = −R⁻¹t + w·R⁻¹(xn, yn, 1): affine in w·xs, w·ys and w. Exact in real arithmetic for the
+// point the interpolated position would give (both lie on the sample's ray at the same w); R is
+// invertible for any perspective projection (w depends on depth), not for an orthographic one.
+struct PositionFromW {
+  glm::vec3 eye{0.0f}, g0{0.0f}, gx{0.0f}, gy{0.0f};  // m, m per sample (gx, gy)
+};
+
+inline PositionFromW position_from_w(const glm::mat4& clip_from_world, int samples_x,
+                                     int samples_y) {
+  const glm::dmat4 m(clip_from_world);  // m[column][row]
+  glm::dmat3 r;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r[col][row] = m[col][row == 2 ? 3 : row];
+  const glm::dmat3 inv = glm::inverse(r);
+  PositionFromW out;
+  out.eye = glm::vec3(-(inv * glm::dvec3(m[3][0], m[3][1], m[3][3])));
+  out.g0 = glm::vec3(inv * glm::dvec3(-1.0, 1.0, 1.0));
+  out.gx = glm::vec3(inv * glm::dvec3(2.0 / samples_x, 0.0, 0.0));
+  out.gy = glm::vec3(inv * glm::dvec3(0.0, -2.0 / samples_y, 0.0));
+  return out;
+}
+
+// What the shader needs per draw (one draw per instance).
+struct DrawShading {
+  uint32_t material = 0;
+  bool flip_back_normals = false;  // double-sided: shade the back face with -N
+  bool discard_by_alpha = false;   // MASK with vertex colours: alpha varies per pixel
+  float alpha = 1.0f, alpha_cutoff = 0.5f;
+};
+
+// The shader type the frame is drawn with (raster/frame.h "Shader type").
+class SceneShader {
+ public:
+  std::vector<ShadingMaterial> materials;
+  std::vector<DrawShading> draws;
+  std::vector<ShadingLight> lights;
+  Viewer viewer;
+  VaryingLayout layout;
+  PositionFromW from_w;  // when layout.position < 0
+
+  void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
+    const DrawShading& d = draws[b.draw];
+    SurfaceLanes s;
+    if (layout.position < 0) {
+      const F8 xs = to_float(b.x) + F8(0.5f), ys = to_float(b.y) + F8(0.5f);
+      for (int i = 0; i < 3; ++i) {
+        const F8 ray = fma(F8(from_w.gx[i]), xs, fma(F8(from_w.gy[i]), ys, F8(from_w.g0[i])));
+        s.position[i] = fma(b.w, ray, F8(from_w.eye[i]));
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) s.position[i] = b.varying[layout.position + i];
+    }
+    for (int i = 0; i < 3; ++i) s.normal[i] = b.varying[layout.normal + i];
+    if (d.flip_back_normals) {
+      for (F8& c : s.normal) c = select(b.front_facing, c, -c);
+    }
+    if (layout.color >= 0) {
+      for (int i = 0; i < 3; ++i) s.color[i] = b.varying[layout.color + i];
+      s.has_color = true;
+    }
+    shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
+  }
+
+  M8 discard(const raster::PixelBatch& b) const {
+    const DrawShading& d = draws[b.draw];
+    if (!d.discard_by_alpha) return M8(false);
+    return F8(d.alpha) * b.varying[layout.color + 3] < F8(d.alpha_cutoff);
+  }
+};
+
+}  // namespace specula
