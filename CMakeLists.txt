@@ -50,10 +50,12 @@ find_package(Threads REQUIRED)
 file(GLOB_RECURSE SPECULA_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/shading/*.cpp ${PROJECT_SOURCE_DIR}/scene/*.cpp
      ${PROJECT_SOURCE_DIR}/raster/*.cpp ${PROJECT_SOURCE_DIR}/renderer/*.cpp)
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/specula/version.h @ONLY)
 add_library(specula STATIC ${SPECULA_SOURCES})
 add_library(specula::specula ALIAS specula)
 target_include_directories(specula
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(specula PUBLIC glm::glm Threads::Threads
                               PRIVATE TinyGLTF::TinyGLTF $<BUILD_INTERFACE:specula_flags>)

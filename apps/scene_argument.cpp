@@ -17,7 +17,7 @@ Scene load_scene_argument(const std::string& argument, int scene_index) {
       throw Failure("--scene selects a scene inside a glTF file; built-in scene '" + argument +
                     "' has only one");
     try {
-      return builtin_scene(argument);
+      return make_builtin_scene(argument);
     } catch (const std::invalid_argument& e) {
       throw Failure(e.what());
     }

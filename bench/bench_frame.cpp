@@ -50,9 +50,9 @@ const Scene& cached_scene(const std::string& name, int lights) {
   if (it != cache.end()) return *it->second;
   Scene s;
   if (name.starts_with("sphere:")) {
-    s = builtin_scene(name + ":" + std::to_string(lights));
+    s = make_builtin_scene(name + ":" + std::to_string(lights));
   } else {
-    s = builtin_scene(name);  // three point lights
+    s = make_builtin_scene(name);  // three point lights
     if (lights == 1) s.lights.resize(1);
     if (lights == 4) {
       Light fill;

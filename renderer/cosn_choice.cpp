@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <glm/glm.hpp>
@@ -14,9 +15,16 @@ namespace {
 
 constexpr double kLevelsPerLinearUnit = 255.0 * 12.92;  // steepest slope of the sRGB curve
 
-std::string material_label(const Scene& scene, size_t index) {
-  const std::string& name = scene.materials[index].name;
-  return name.empty() ? "material " + std::to_string(index) : name;
+// Material m's name, or "material m", into `out`.
+void assign_material_label(const Scene& scene, size_t m, std::string& out) {
+  const std::string& name = scene.materials[m].name;
+  if (!name.empty()) {
+    out.assign(name);
+  } else {
+    char label[32];
+    const int n = std::snprintf(label, sizeof label, "material %zu", m);
+    out.assign(label, static_cast<size_t>(n));
+  }
 }
 
 // Distance (m) from p to the axis-aligned box [lo, hi]; 0 inside.
@@ -25,36 +33,30 @@ float distance_to_box(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
   return glm::length(d);
 }
 
-struct InstanceBounds {
-  glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
-};
-
-std::vector<InstanceBounds> instance_bounds(const Scene& scene) {
-  std::vector<InstanceBounds> out(scene.instances.size());
+// Per material: max over channels of sum_i ks·IP_i, IP_i at the material's nearest geometry to
+// light i (an error e in S moves a linear channel by at most e times this). lo, hi: scratch for
+// the instances' world bounds.
+void specular_scale_per_material(const Scene& scene, const std::vector<ShadingLight>& lights,
+                                 std::vector<glm::vec3>& lo, std::vector<glm::vec3>& hi,
+                                 std::vector<double>& scale) {
+  lo.assign(scene.instances.size(), glm::vec3(std::numeric_limits<float>::max()));
+  hi.assign(scene.instances.size(), glm::vec3(-std::numeric_limits<float>::max()));
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& inst = scene.instances[i];
     for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
       const glm::vec3 w = glm::vec3(inst.world * glm::vec4(p, 1.0f));
-      out[i].lo = glm::min(out[i].lo, w);
-      out[i].hi = glm::max(out[i].hi, w);
+      lo[i] = glm::min(lo[i], w);
+      hi[i] = glm::max(hi[i], w);
     }
   }
-  return out;
-}
-
-// Per material: max over channels of sum_i ks·IP_i, IP_i at the material's nearest geometry to
-// light i (an error e in S moves a linear channel by at most e times this).
-std::vector<double> specular_scale_per_material(const Scene& scene,
-                                                const std::vector<ShadingLight>& lights) {
-  const std::vector<InstanceBounds> bounds = instance_bounds(scene);
-  std::vector<double> scale(scene.materials.size(), 0.0);
+  scale.assign(scene.materials.size(), 0.0);
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     glm::dvec3 sum(0.0);
     for (const ShadingLight& light : lights) {
       float nearest = std::numeric_limits<float>::infinity();
       for (size_t i = 0; i < scene.instances.size(); ++i) {
         if (scene.meshes[scene.instances[i].mesh].material != m) continue;
-        nearest = std::min(nearest, distance_to_box(light.position, bounds[i].lo, bounds[i].hi));
+        nearest = std::min(nearest, distance_to_box(light.position, lo[i], hi[i]));
       }
       if (nearest == std::numeric_limits<float>::infinity()) continue;  // material unused
       const double ip = max_irradiance(light, nearest);
@@ -62,7 +64,6 @@ std::vector<double> specular_scale_per_material(const Scene& scene,
     }
     scale[m] = std::max({sum.x, sum.y, sum.z});
   }
-  return scale;
 }
 
 std::vector<const cosn::Method*> methods_by_cost() {
@@ -82,20 +83,29 @@ const std::string& requested_method(const FrameOptions& options, size_t m) {
 
 }  // namespace
 
-std::vector<ShadingLight> prepare_frame_lights(const Scene& scene, const FrameOptions& options) {
-  std::vector<ShadingLight> lights;
-  lights.reserve(scene.lights.size());
+void prepare_frame_lights(const Scene& scene, const FrameOptions& options,
+                          std::vector<ShadingLight>& out) {
+  out.clear();
   for (const Light& l : scene.lights)
-    lights.push_back(prepare_light(l, scene.exposure * options.exposure));
-  return lights;
+    out.push_back(prepare_light(l, scene.exposure * options.exposure));
 }
 
-ChosenMethods choose_methods(const Scene& scene, const FrameOptions& options,
-                             const std::vector<ShadingLight>& lights) {
-  ChosenMethods out;
-  const std::vector<double> scale = specular_scale_per_material(scene, lights);
+const cosn::Prepared& CosnChooser::prepared(const cosn::Method& method, double n) {
+  for (const Entry& e : cache_)
+    if (e.method == &method && e.n == n) return e.prepared;
+  constexpr size_t kMaxEntries = 512;  // exponents that change every frame: start afresh
+  if (cache_.size() == kMaxEntries) cache_.clear();
+  cache_.push_back({&method, n, method.prepare(n)});
+  return cache_.back().prepared;
+}
+
+void CosnChooser::choose(const Scene& scene, const FrameOptions& options,
+                         const std::vector<ShadingLight>& lights, ChosenMethods& out) {
+  specular_scale_per_material(scene, lights, lo_, hi_, scale_);
   static const std::vector<const cosn::Method*> candidates = methods_by_cost();
   const cosn::Method* exact = cosn::find_method("exact");
+  out.choices.resize(scene.materials.size());
+  out.prepared.resize(scene.materials.size());
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     const std::string& requested = requested_method(options, m);
     const bool automatic = requested == "auto";
@@ -103,37 +113,45 @@ ChosenMethods choose_methods(const Scene& scene, const FrameOptions& options,
     // The exponent the shader hands the method (Blinn: n/2 of (N·H)^2), whose bound is S's.
     const double shader_n = cosn_exponent(effective_model(scene.materials[m], options.overrides), n);
     // Auto's fallback, when nothing cheaper fits, is exact.
-    const cosn::Method* pick = automatic ? exact : cosn::find_method(requested);
-    double bound = -1.0, skip_below = 0.0;  // bound < 0: pick not prepared yet
+    const cosn::Prepared* pick = nullptr;
     if (automatic) {
       for (const cosn::Method* c : candidates) {
-        const double b = c->prepare(shader_n).bound;
-        if (b * scale[m] * kLevelsPerLinearUnit <= options.tolerance) {
-          pick = c;
-          bound = b;
+        const cosn::Prepared& p = prepared(*c, shader_n);
+        if (p.bound * scale_[m] * kLevelsPerLinearUnit <= options.tolerance) {
+          pick = &p;
           break;
         }
       }
     }
-    if (bound < 0.0) bound = pick->prepare(shader_n).bound;
+    if (!pick) pick = &prepared(automatic ? *exact : *cosn::find_method(requested), shader_n);
+    double bound = pick->bound, skip_below = 0.0;
     if (automatic && shader_n > 0.0) {
       // The highlight tail x^n <= half the tolerance is not shown (S = 0 there, not evaluated).
       // A lane is either skipped or evaluated, so its error is the tail's or the method's.
       // scale 0 (no ks, or unlit): nothing of S shows, all of it is skipped at no error.
-      const double tail = 0.5 * options.tolerance / (scale[m] * kLevelsPerLinearUnit);
+      const double tail = 0.5 * options.tolerance / (scale_[m] * kLevelsPerLinearUnit);
       skip_below = tail >= 1.0 ? 1.0 : std::pow(tail, 1.0 / shader_n);
-      if (scale[m] > 0.0) bound = std::max(bound, std::pow(skip_below, shader_n));
+      if (scale_[m] > 0.0) bound = std::max(bound, std::pow(skip_below, shader_n));
     }
-    out.methods.push_back(pick);
-    out.choices.push_back({material_label(scene, m), std::string(pick->name), n, bound,
-                           bound * scale[m] * kLevelsPerLinearUnit, skip_below});
+    out.prepared[m] = *pick;
+    MaterialChoice& choice = out.choices[m];
+    assign_material_label(scene, m, choice.material);
+    choice.method.assign(pick->method->name);
+    choice.n = n;
+    choice.bound = bound;
+    choice.bound_levels = bound * scale_[m] * kLevelsPerLinearUnit;
+    choice.skip_below = skip_below;
   }
-  return out;
 }
 
 std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const FrameOptions& options) {
   validate_frame_options(scene, options);
-  return choose_methods(scene, options, prepare_frame_lights(scene, options)).choices;
+  std::vector<ShadingLight> lights;
+  prepare_frame_lights(scene, options, lights);
+  CosnChooser chooser;
+  ChosenMethods chosen;
+  chooser.choose(scene, options, lights, chosen);
+  return chosen.choices;
 }
 
 }  // namespace specula

@@ -25,6 +25,7 @@ struct MaterialChoice {
   double n = 0;             // exponent after overrides
   double bound = 0;         // max |S - x^n| (the method prepared for cosn_exponent; under auto,
                             // at least the skipped tail's)
+  bool bound_certified = false;  // the method's bound is proved (else estimated by sampling)
   double bound_levels = 0;  // bound x max_channel sum ks·IP·exposure x 255 x 12.92
   // Under auto: the cos^n input (Phong R·V, Blinn (N·H)^2) at or below which S is shaded as 0
   // without evaluating it, chosen so that the skipped x^n is worth at most half the tolerance;
@@ -32,21 +33,42 @@ struct MaterialChoice {
   double skip_below = 0;
 };
 
-// Per material: the choice (for reports) and the method itself.
+// Per material: the choice (for reports) and the method prepared for the shader's exponent.
 struct ChosenMethods {
   std::vector<MaterialChoice> choices;
-  std::vector<const cosn::Method*> methods;
+  std::vector<cosn::Prepared> prepared;
 };
 
-// `lights` are the scene's lights prepared with the frame's exposure (prepare_frame_lights).
-ChosenMethods choose_methods(const Scene& scene, const FrameOptions& options,
-                             const std::vector<ShadingLight>& lights);
+// Chooses methods frame after frame. Keeps the methods it prepared (by method and exponent) and
+// its scratch arrays, so that a frame whose materials' exponents did not change prepares nothing
+// and allocates nothing.
+class CosnChooser {
+ public:
+  // Fills `out` (reusing its capacity). `lights` are the scene's lights prepared with the
+  // frame's exposure (prepare_frame_lights).
+  void choose(const Scene& scene, const FrameOptions& options,
+              const std::vector<ShadingLight>& lights, ChosenMethods& out);
+
+ private:
+  const cosn::Prepared& prepared(const cosn::Method& method, double n);
+
+  struct Entry {
+    const cosn::Method* method;
+    double n;
+    cosn::Prepared prepared;
+  };
+  std::vector<Entry> cache_;
+  std::vector<double> scale_;
+  std::vector<glm::vec3> lo_, hi_;
+};
 
 // The method chosen for each material (what a render will use), without rendering. Throws
 // std::invalid_argument on bad options (validate_frame_options).
 std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const FrameOptions& options);
 
-// The scene's lights in the shader's form, scaled by Scene::exposure times options.exposure.
-std::vector<ShadingLight> prepare_frame_lights(const Scene& scene, const FrameOptions& options);
+// The scene's lights in the shader's form, scaled by Scene::exposure times options.exposure,
+// into `out` (reusing its capacity).
+void prepare_frame_lights(const Scene& scene, const FrameOptions& options,
+                          std::vector<ShadingLight>& out);
 
 }  // namespace specula

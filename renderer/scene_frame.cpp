@@ -73,7 +73,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   const FrameCamera camera = frame_camera(scene, options);
 
   SceneShader& shader = shader_;
-  shader.lights = prepare_frame_lights(scene, options);
+  prepare_frame_lights(scene, options, shader.lights);
   shader.viewer = camera.viewer;
   const bool rebuild_position = !camera.viewer.orthographic;
   shader.layout = varying_layout(rebuild_position, scene_has_vertex_colors(scene));
@@ -81,14 +81,14 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   if (rebuild_position)
     shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
                                     options.height * options.ssaa);
-  ChosenMethods chosen = choose_methods(scene, options, shader.lights);
+  chooser_.choose(scene, options, shader.lights, chosen_);
   shader.materials.clear();
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     ShadingMaterial material =
-        prepare_material(scene.materials[m], scene.ambient, options.overrides, *chosen.methods[m]);
-    if (chosen.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
-      skip_specular_at_or_below(material, chosen.choices[m].skip_below);
-    shader.materials.push_back(std::move(material));
+        prepare_material(scene.materials[m], scene.ambient, options.overrides, chosen_.prepared[m]);
+    if (chosen_.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
+      skip_specular_at_or_below(material, chosen_.choices[m].skip_below);
+    shader.materials.push_back(material);
   }
 
   raster::FrameDesc desc;
@@ -104,10 +104,12 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     frame_.emplace(desc);
 
   RenderResult& result = prepared_;
-  result = RenderResult{};
+  result.stats = {};
+  result.vertex_seconds = result.wall_seconds = 0;
   result.width = options.width;
   result.height = options.height;
-  result.materials = std::move(chosen.choices);
+  result.materials.resize(chosen_.choices.size());
+  std::copy(chosen_.choices.begin(), chosen_.choices.end(), result.materials.begin());
 
   const Clock::time_point vertex_start = Clock::now();
   vertices_.resize(scene.instances.size());
@@ -143,8 +145,8 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   result.wall_seconds = seconds_since(start);
 }
 
-RenderResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, TileRows rows,
-                              const std::atomic<bool>* cancel) const {
+DrawResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, TileRows rows,
+                            const std::atomic<bool>* cancel) const {
   const Clock::time_point start = Clock::now();
   const raster::Frame& frame = *frame_;
   const int tile_rows = tile_rows_in_pixels();
@@ -162,7 +164,7 @@ RenderResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, Ti
   std::atomic<bool> stopped{false};
   std::exception_ptr failure;  // the first exception of any worker, rethrown on this thread
   std::mutex failure_mutex;
-  pool.run([&](int w) {
+  const auto job = [&](int w) {
     try {
       for (int t = next.fetch_add(1); t < last; t = next.fetch_add(1)) {
         if (stopped.load(std::memory_order_relaxed) ||
@@ -177,11 +179,10 @@ RenderResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, Ti
       if (!failure) failure = std::current_exception();
       stopped.store(true, std::memory_order_relaxed);
     }
-  });
+  };
+  pool.run(job);
   if (failure) std::rethrow_exception(failure);
-  RenderResult result = prepared_;
-  result.stats.setup_seconds = 0;
-  result.vertex_seconds = 0;
+  DrawResult result;
   for (int w = 0; w < pool.size(); ++w) result.stats += tile_workers[w].stats();
   result.cancelled = stopped.load();
   result.wall_seconds = seconds_since(start);
@@ -195,7 +196,13 @@ PreparedScene::PreparedScene(const Scene& scene, const FrameOptions& options) {
 }
 
 RenderResult PreparedScene::render(const raster::Target& target) const {
-  return frame_.draw(target, *pool_);
+  const DrawResult drawn = frame_.draw(target, *pool_);
+  RenderResult result = frame_.prepared();
+  result.stats.setup_seconds = 0;
+  result.vertex_seconds = 0;
+  result.stats += drawn.stats;
+  result.wall_seconds = drawn.wall_seconds;
+  return result;
 }
 
 RenderResult render_scene(const Scene& scene, const FrameOptions& options,

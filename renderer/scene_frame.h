@@ -30,7 +30,13 @@ struct RenderResult {
   double wall_seconds = 0;        // the whole call
   std::vector<MaterialChoice> materials;
   int width = 0, height = 0;
-  bool cancelled = false;         // draw() stopped early: some tiles were not drawn
+};
+
+// What one draw() did: stage 2-4 counters and times (summed over workers).
+struct DrawResult {
+  raster::FrameStats stats;
+  double wall_seconds = 0;
+  bool cancelled = false;  // stopped early: some tiles were not drawn
 };
 
 // Which tiles draw() renders: those whose pixel rows intersect [first_row, end_row) (a band of
@@ -51,10 +57,10 @@ class SceneFrame {
   void prepare(const Scene& scene, const FrameOptions& options);
 
   // Stages 2-4 for the tiles of `rows` into `target`, on every worker of `pool`. Stops between
-  // tiles once `cancel` reads true (result.cancelled). Not to be called concurrently on one
-  // SceneFrame. Stats and times of this draw only (setup 0).
-  RenderResult draw(const raster::Target& target, WorkerPool& pool, TileRows rows = {},
-                    const std::atomic<bool>* cancel = nullptr) const;
+  // tiles once `cancel` reads true (DrawResult::cancelled). Not to be called concurrently on one
+  // SceneFrame.
+  DrawResult draw(const raster::Target& target, WorkerPool& pool, TileRows rows = {},
+                  const std::atomic<bool>* cancel = nullptr) const;
 
   const std::vector<MaterialChoice>& materials() const { return prepared_.materials; }
   const RenderResult& prepared() const { return prepared_; }  // setup counters and times
@@ -65,6 +71,8 @@ class SceneFrame {
  private:
   struct Workers;
   SceneShader shader_;
+  CosnChooser chooser_;
+  ChosenMethods chosen_;
   std::optional<raster::Frame> frame_;
   std::vector<InstanceVertices> vertices_;
   std::unique_ptr<Workers> workers_;  // per-worker tile scratch, reused

@@ -1,14 +1,19 @@
 // The renderer's persistent worker threads (see renderer/worker_pool.h).
 #include "renderer/worker_pool.h"
 
+#include <atomic>
+
 #include "shading/lanes.h"
 
 namespace specula {
 
-WorkerPool::WorkerPool(int size) {
+WorkerPool::WorkerPool(int size) : size_(size < 1 ? 1 : size) {
   threads_.reserve(size > 1 ? size - 1 : 0);
   for (int w = 1; w < size; ++w) threads_.emplace_back([this, w] { thread_main(w); });
 }
+
+WorkerPool::WorkerPool(Executor executor)
+    : size_(executor.concurrency < 1 ? 1 : executor.concurrency), executor_(std::move(executor)) {}
 
 WorkerPool::~WorkerPool() {
   {
@@ -19,10 +24,11 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : threads_) t.join();
 }
 
-void WorkerPool::run(const std::function<void(int)>& job) {
+void WorkerPool::run_erased(JobRef job) {
+  if (executor_) return run_on_executor(job);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    job_ = &job;
+    job_ = job;
     running_ = static_cast<int>(threads_.size());
     ++generation_;
   }
@@ -33,14 +39,14 @@ void WorkerPool::run(const std::function<void(int)>& job) {
   }
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return running_ == 0; });
-  job_ = nullptr;
+  job_ = {nullptr, nullptr};
 }
 
 void WorkerPool::thread_main(int worker) {
   ScopedFlushDenormals ftz;
   uint64_t seen = 0;
   for (;;) {
-    const std::function<void(int)>* job;
+    JobRef job{nullptr, nullptr};
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
@@ -48,12 +54,46 @@ void WorkerPool::thread_main(int worker) {
       seen = generation_;
       job = job_;
     }
-    (*job)(worker);
+    job(worker);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (--running_ == 0) done_.notify_one();
     }
   }
+}
+
+}  // namespace specula
+
+namespace specula {
+
+void WorkerPool::run_on_executor(JobRef job) {
+  // Each task takes the next worker index; the caller is worker 0. A task captures one pointer,
+  // which std::function stores without allocating.
+  struct Shared {
+    WorkerPool* pool;
+    JobRef job;
+    std::atomic<int> next_worker{1};
+    int pending;
+  } shared{this, job, {}, size_ - 1};
+  Shared* sp = &shared;
+  for (int i = 1; i < size_; ++i) {
+    executor_->submit([sp] {
+      const int w = sp->next_worker.fetch_add(1);
+      {
+        ScopedFlushDenormals ftz;
+        sp->job(w);
+      }
+      std::lock_guard<std::mutex> lock(sp->pool->mutex_);
+      if (--sp->pending == 0) sp->pool->done_.notify_one();
+    });
+  }
+  int& pending = shared.pending;
+  {
+    ScopedFlushDenormals ftz;
+    job(0);
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [&] { return pending == 0; });
 }
 
 }  // namespace specula

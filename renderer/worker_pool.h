@@ -4,6 +4,9 @@
 // with FTZ+DAZ set (DESIGN.md floating-point mode) for its whole life; the caller's thread sets
 // them for the duration of its share and restores its own MXCSR on return.
 //
+// With an Executor (include/specula/renderer.h) the pool starts no thread: run() submits
+// concurrency - 1 tasks to it and waits until each has returned.
+//
 // Not reentrant: one run() at a time (the renderer's busy flag guarantees it). The job must not
 // throw (the renderer catches inside it).
 #pragma once
@@ -12,8 +15,11 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
+
+#include "specula/renderer.h"
 
 namespace specula {
 
@@ -21,21 +27,35 @@ class WorkerPool {
  public:
   // `size` workers in all, the calling thread included (size - 1 threads are started); >= 1.
   explicit WorkerPool(int size);
+  explicit WorkerPool(Executor executor);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  int size() const { return static_cast<int>(threads_.size()) + 1; }
-  // Runs job(w) on every worker, w = 0 on the caller. `job` is only referenced during the call.
-  void run(const std::function<void(int worker)>& job);
+  int size() const { return size_; }
+  // Runs job(w) on every worker, w = 0 on the caller. `job` (any callable taking the worker
+  // index) is only referenced during the call, never copied: no allocation.
+  template <class Job>
+  void run(const Job& job) {
+    run_erased({&job, [](const void* j, int w) { (*static_cast<const Job*>(j))(w); }});
+  }
 
  private:
+  struct JobRef {
+    const void* job;
+    void (*call)(const void* job, int worker);
+    void operator()(int worker) const { call(job, worker); }
+  };
+  void run_erased(JobRef job);
   void thread_main(int worker);
+  void run_on_executor(JobRef job);
 
+  int size_ = 1;
+  std::optional<Executor> executor_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
-  const std::function<void(int)>* job_ = nullptr;
+  JobRef job_{nullptr, nullptr};
   uint64_t generation_ = 0;  // bumped per run(); a thread runs the job once per generation
   int running_ = 0;          // threads still inside the current job
   bool stopping_ = false;

@@ -201,7 +201,7 @@ bool is_builtin_scene_name(std::string_view name) {
   return name == "default" || name == "large" || name.starts_with("sphere:") || name == "sphere";
 }
 
-Scene builtin_scene(std::string_view name) {
+Scene make_builtin_scene(std::string_view name) {
   if (name == "default") return default_scene();
   if (name == "large") return large_scene();
   if (name.starts_with("sphere:")) return sphere_scene(name.substr(7), name);

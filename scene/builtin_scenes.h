@@ -23,7 +23,7 @@ bool is_builtin_scene_name(std::string_view name);
 
 // The built-in scene `name`; throws std::invalid_argument with a message naming the value and
 // the problem for a malformed name (e.g. "sphere:0", "sphere:100:9").
-Scene builtin_scene(std::string_view name);
+Scene make_builtin_scene(std::string_view name);
 
 // A UV sphere of `segments` x `rings` (2 * segments * (rings - 1) triangles), unit radius,
 // centred at the origin, counter-clockwise seen from outside, smooth unit normals.

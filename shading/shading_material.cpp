@@ -21,6 +21,13 @@ double cosn_exponent(ShadingModel model, double n) {
 
 ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
                                  const MaterialOverrides& o, const cosn::Method& method) {
+  const ShadingModel model = effective_model(m, o);
+  return prepare_material(m, ambient_light, o,
+                          cosn::prepare(method, cosn_exponent(model, effective_shininess(m, o))));
+}
+
+ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
+                                 const MaterialOverrides& o, const cosn::Prepared& prepared) {
   ShadingMaterial s;
   s.model = effective_model(m, o);
   s.ambient = ambient_light * m.ka;
@@ -29,7 +36,7 @@ ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
   s.ks_tinted = m.ks_tinted;
   s.emissive = m.emissive;
   s.double_sided = m.double_sided;
-  s.cosn = cosn::prepare(method, cosn_exponent(s.model, effective_shininess(m, o)));
+  s.cosn = prepared;
   skip_specular_at_or_below(s, s.cosn.zero_below);
   return s;
 }

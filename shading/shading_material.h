@@ -52,5 +52,8 @@ double cosn_exponent(ShadingModel model, double n);
 // `ambient_light` is the scene's Ia; `method` is the cos^n method for this material.
 ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
                                  const MaterialOverrides& o, const cosn::Method& method);
+// The same with the method already prepared for cosn_exponent(effective_model, effective n).
+ShadingMaterial prepare_material(const Material& m, glm::vec3 ambient_light,
+                                 const MaterialOverrides& o, const cosn::Prepared& prepared);
 
 }  // namespace specula

@@ -38,7 +38,7 @@ int auto_vs_exact(const Scene& scene, FrameOptions o, std::vector<MaterialChoice
 }
 
 TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   for (const char* model : {"phong", "blinn"}) {
     FrameOptions o;
     o.width = 640;
@@ -59,7 +59,7 @@ TEST(CosnAuto, DefaultSceneStaysWithinOneLevelOfExactForBothModels) {
 // skipped input lies above the method's own zero region, and the skipped tail, in levels, is
 // within half the tolerance (bound_levels / bound is the material's levels per unit of S).
 TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   FrameOptions o;
   o.cosn = "auto";
   for (double tolerance : {1.0, 0.25}) {
@@ -90,7 +90,7 @@ TEST(CosnAuto, SkippedHighlightTailIsWithinHalfTheTolerance) {
 // is the exact render's, bit for bit (ks·S = 0 whatever S). bench_frame's shade/ ceiling, the
 // shade pass with no cos^n at all, is this scene.
 TEST(CosnAuto, MaterialsWithoutSpecularSkipTheWholeHighlightAtNoError) {
-  Scene scene = builtin_scene("default");
+  Scene scene = make_builtin_scene("default");
   for (Material& m : scene.materials) m.ks = m.ks_tinted = glm::vec3(0.0f);
   FrameOptions o;
   o.width = 320;

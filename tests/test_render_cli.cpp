@@ -98,7 +98,7 @@ TEST_F(RenderCli, ExistingFileIsUntouchedOnError) {
 }
 
 TEST(RenderThreads, BytesDoNotDependOnTheThreadCount) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   FrameOptions o;
   o.width = 320;
   o.height = 180;

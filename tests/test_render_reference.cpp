@@ -31,12 +31,12 @@ const test::ReferenceImage& reference_for(ShadingModel model) {
   static std::map<ShadingModel, test::ReferenceImage> cache;
   auto it = cache.find(model);
   if (it == cache.end())
-    it = cache.emplace(model, test::reference_render(builtin_scene("default"), small_default(model))).first;
+    it = cache.emplace(model, test::reference_render(make_builtin_scene("default"), small_default(model))).first;
   return it->second;
 }
 
 TEST(RenderReference, ExactMethodIsWithinOneLevelOfTheDoubleReference) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
     FrameOptions o = small_default(model);
     o.cosn = "exact";
@@ -54,7 +54,7 @@ TEST(RenderReference, ExactMethodIsWithinOneLevelOfTheDoubleReference) {
 // grid is width x ssaa wide) and interpolated under an orthographic one (pipeline.cpp): both stay
 // within one level of the reference, which interpolates the mesh's positions in double.
 TEST(RenderReference, ExactMethodIsWithinOneLevelWithSsaaAndAnOrthographicCamera) {
-  Scene scene = builtin_scene("default");
+  Scene scene = make_builtin_scene("default");
   Camera ortho = scene.cameras[0];  // the same view: half extents at the spheres' distance
   ortho.type = Camera::Type::orthographic;
   ortho.xmag = 7.2f;
@@ -81,7 +81,7 @@ TEST(RenderReference, ExactMethodIsWithinOneLevelWithSsaaAndAnOrthographicCamera
 }
 
 TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   for (ShadingModel model : {ShadingModel::phong, ShadingModel::blinn}) {
     for (const cosn::Method* method : cosn::all_methods()) {
       FrameOptions o = small_default(model);
@@ -98,7 +98,7 @@ TEST(RenderReference, ApproximateMethodsStayWithinTheirCertifiedBound) {
 }
 
 TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   FrameOptions exact;
   exact.width = 640;
   exact.height = 360;
@@ -113,7 +113,7 @@ TEST(RenderReference, AutoMethodIsWithinOneLevelOfTheExactRender) {
 }
 
 TEST(RenderReference, DefaultSceneDoesNotClipAndEverySphereIsDistinct) {
-  const Scene scene = builtin_scene("default");
+  const Scene scene = make_builtin_scene("default");
   FrameOptions o;
   o.width = 640;
   o.height = 360;

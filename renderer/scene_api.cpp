@@ -1,0 +1,40 @@
+// The public scene entry points (include/specula/scene.h): the importer and the built-in scenes,
+// with their exceptions turned into error values.
+#include <new>
+#include <stdexcept>
+
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_import.h"
+#include "specula/scene.h"
+
+namespace specula {
+
+Result<LoadedScene> load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
+  try {
+    LoadedScene loaded;
+    GltfImportOptions import_options;
+    import_options.scene = options.scene;
+    loaded.scene = import_gltf(file, import_options, loaded.warnings);
+    return loaded;
+  } catch (const SceneLoadError& e) {
+    return Error{e.what()};
+  } catch (const std::bad_alloc&) {
+    return Error{file.string() + ": out of memory"};
+  } catch (const std::exception& e) {
+    return Error{file.string() + ": " + e.what()};
+  }
+}
+
+Result<Scene> builtin_scene(std::string_view name) {
+  try {
+    return make_builtin_scene(name);
+  } catch (const std::invalid_argument& e) {
+    return Error{e.what()};
+  } catch (const std::bad_alloc&) {
+    return Error{"built-in scene '" + std::string(name) + "': out of memory"};
+  }
+}
+
+std::vector<std::string> builtin_scene_names() { return {"default", "large", "sphere:N[:L]"}; }
+
+}  // namespace specula

@@ -1,0 +1,276 @@
+// The public Renderer (include/specula/renderer.h) against the internal frame path: same bytes,
+// strips of a big image equal to one whole render, no allocation after the first frame, errors as
+// values, busy and cancel, the caller's floating-point mode kept.
+// The counting operator new below calls malloc; GCC flags the std::free in operator delete as a
+// mismatch when it inlines both into std containers, which is the pairing the standard allows.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <new>
+#include <thread>
+#include <vector>
+
+#include "renderer/rgba8_image.h"
+#include "specula/specula.h"
+
+// Counts heap allocations of this test program while `g_counting` is set.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace specula {
+namespace {
+
+Scene default_scene() {
+  Result<Scene> s = builtin_scene("default");
+  EXPECT_TRUE(s.ok()) << s.error();
+  return std::move(s).value();
+}
+
+std::vector<uint8_t> render_public(Renderer& r, const Scene& scene, const RenderOptions& o,
+                                   int width, int height, std::size_t stride_pixels = 0) {
+  const std::size_t stride = (stride_pixels ? stride_pixels : width) * 4;
+  std::vector<uint8_t> pixels(stride * height, 0xAB);
+  const ImageView view{pixels.data(), width, height, stride, PixelFormat::rgba8_srgb};
+  const Status s = r.render(scene, o, view);
+  EXPECT_TRUE(s.ok()) << s.error();
+  return pixels;
+}
+
+TEST(PublicRenderer, SameBytesAsTheInternalFramePathForAnyThreadCount) {
+  const Scene scene = default_scene();
+  FrameOptions internal;
+  internal.width = 320, internal.height = 180, internal.cosn = "auto";
+  const Rgba8Image expected = render_rgba8(scene, internal);
+  for (int threads : {1, 2, 3}) {
+    Renderer renderer(RendererOptions{threads, {}});
+    ASSERT_TRUE(renderer.status().ok()) << renderer.status().error();
+    EXPECT_EQ(renderer.threads(), threads);
+    EXPECT_EQ(render_public(renderer, scene, {}, 320, 180), expected.pixels) << threads;
+  }
+}
+
+TEST(PublicRenderer, PaddedRowsAreWrittenAndThePaddingIsLeftAlone) {
+  const Scene scene = default_scene();
+  Renderer renderer(RendererOptions{2, {}});
+  const std::vector<uint8_t> tight = render_public(renderer, scene, {}, 200, 100);
+  const std::vector<uint8_t> padded = render_public(renderer, scene, {}, 200, 100, 203);
+  for (int y = 0; y < 100; ++y) {
+    EXPECT_EQ(0, std::memcmp(&tight[y * 200 * 4], &padded[y * 203 * 4], 200 * 4)) << y;
+    for (int x = 200 * 4; x < 203 * 4; ++x) ASSERT_EQ(padded[y * 203 * 4 + x], 0xAB) << y;
+  }
+}
+
+// A big image drawn in strips (rows not aligned to tiles, a column window too) gives the bytes
+// of one whole render.
+TEST(PublicRenderer, StripsOfAnImageEqualTheWholeRender) {
+  const Scene scene = default_scene();
+  Renderer renderer;
+  constexpr int kSize = 8192;
+  const std::vector<uint8_t> whole = render_public(renderer, scene, {}, kSize, kSize);
+  RenderOptions o;
+  o.viewport = {kSize, kSize, 0, 0};
+  constexpr int kStrip = 1000;  // not a multiple of the 64-row tiles
+  std::vector<uint8_t> strip;
+  for (int y = 0; y < kSize; y += kStrip) {
+    const int rows = std::min(kStrip, kSize - y);
+    o.viewport.y = y;
+    strip = render_public(renderer, scene, o, kSize, rows);
+    ASSERT_EQ(0, std::memcmp(strip.data(), &whole[static_cast<std::size_t>(y) * kSize * 4],
+                             strip.size())) << "strip at row " << y;
+  }
+  o.viewport = {kSize, kSize, 3001, 4093};
+  const std::vector<uint8_t> window = render_public(renderer, scene, o, 777, 555);
+  for (int y = 0; y < 555; ++y)
+    ASSERT_EQ(0, std::memcmp(&window[y * 777 * 4],
+                             &whole[(static_cast<std::size_t>(4093 + y) * kSize + 3001) * 4],
+                             777 * 4)) << "window row " << y;
+}
+
+TEST(PublicRenderer, NoHeapAllocationAfterTheFirstFrame) {
+  Scene scene = default_scene();
+  Renderer renderer(RendererOptions{2, {}});
+  std::vector<uint8_t> pixels(640 * 360 * 4);
+  const ImageView view{pixels.data(), 640, 360, 640 * 4, PixelFormat::rgba8_srgb};
+  RenderOptions o;
+  FrameReport report;
+  ASSERT_TRUE(renderer.render(scene, o, view, &report).ok());
+  // The values may change between frames; the topology does not.
+  scene.cameras[0].world[3] += glm::vec4(0.1f, 0.0f, 0.0f, 0.0f);
+  scene.lights[0].intensity *= 1.5f;
+  scene.materials[2].kd *= 0.5f;
+  scene.instances[1].world[3] += glm::vec4(0.0f, 0.05f, 0.0f, 0.0f);
+  g_allocations = 0;
+  g_counting = true;
+  const Status s = renderer.render(scene, o, view, &report);
+  g_counting = false;
+  ASSERT_TRUE(s.ok()) << s.error();
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST(PublicRenderer, BadArgumentsAreErrorValuesAndTheViewIsUntouched) {
+  const Scene scene = default_scene();
+  Renderer renderer(RendererOptions{1, {}});
+  std::vector<uint8_t> pixels(64 * 64 * 4, 0xAB);
+  const ImageView view{pixels.data(), 64, 64, 64 * 4, PixelFormat::rgba8_srgb};
+  const auto error_of = [&](const RenderOptions& o, const ImageView& v) {
+    const Status s = renderer.render(scene, o, v);
+    EXPECT_FALSE(s.ok());
+    return s.error();
+  };
+  RenderOptions o;
+  o.cosn = "no-such-method";
+  EXPECT_NE(error_of(o, view).find("unknown cos^n method 'no-such-method'"), std::string::npos);
+  o = {};
+  o.ssaa = 3;
+  EXPECT_NE(error_of(o, view).find("ssaa 3"), std::string::npos);
+  o = {};
+  o.camera = 7;
+  EXPECT_NE(error_of(o, view).find("camera 7 does not exist"), std::string::npos);
+  o = {};
+  o.material_cosn = {{99, "exact"}};
+  EXPECT_NE(error_of(o, view).find("material 99"), std::string::npos);
+  o = {};
+  o.viewport = {100, 100, 50, 50};
+  EXPECT_NE(error_of(o, view).find("do not fit"), std::string::npos);
+  ImageView bad = view;
+  bad.row_stride_bytes = 10;
+  EXPECT_NE(error_of({}, bad).find("row stride 10"), std::string::npos);
+  bad = view;
+  bad.pixels = nullptr;
+  EXPECT_NE(error_of({}, bad).find("null"), std::string::npos);
+  for (uint8_t b : pixels) ASSERT_EQ(b, 0xAB);
+
+  Scene broken = scene;
+  broken.instances[0].mesh = 1000;
+  const Status s = renderer.render(broken, {}, view);
+  EXPECT_NE(s.error().find("mesh 1000"), std::string::npos) << s.error();
+  EXPECT_FALSE(Renderer(RendererOptions{-1, {}}).status().ok());
+  EXPECT_FALSE(builtin_scene("sphere:0").ok());
+  EXPECT_FALSE(load_gltf("no/such/file.gltf").ok());
+  EXPECT_NE(load_gltf("no/such/file.gltf").error().find("no/such/file.gltf"), std::string::npos);
+}
+
+// An executor that holds its tasks until released: render() is then inside the frame.
+struct HeldExecutor {
+  std::vector<std::function<void()>> tasks;
+  std::function<void()> on_submit;
+  Executor executor() {
+    return Executor{2, [this](std::function<void()> task) {
+                      if (on_submit) on_submit();
+                      task();
+                    }};
+  }
+};
+
+TEST(PublicRenderer, ASecondRenderOnABusyRendererIsAnErrorValue) {
+  const Scene scene = default_scene();
+  HeldExecutor held;
+  Renderer renderer(RendererOptions{0, held.executor()});
+  std::vector<uint8_t> a(64 * 64 * 4), b(64 * 64 * 4, 0xAB);
+  const ImageView va{a.data(), 64, 64, 64 * 4, PixelFormat::rgba8_srgb};
+  const ImageView vb{b.data(), 64, 64, 64 * 4, PixelFormat::rgba8_srgb};
+  std::string inner;
+  held.on_submit = [&] { inner = renderer.render(scene, {}, vb).error(); };
+  EXPECT_TRUE(renderer.render(scene, {}, va).ok());
+  EXPECT_NE(inner.find("busy"), std::string::npos) << inner;
+  for (uint8_t x : b) ASSERT_EQ(x, 0xAB);
+  held.on_submit = nullptr;
+  EXPECT_TRUE(renderer.render(scene, {}, vb).ok());  // free again
+  EXPECT_EQ(a, b);
+}
+
+TEST(PublicRenderer, CancelFromInsideTheFrameStopsIt) {
+  const Scene scene = default_scene();
+  HeldExecutor held;
+  Renderer renderer(RendererOptions{0, held.executor()});
+  held.on_submit = [&] { renderer.cancel(); };
+  std::vector<uint8_t> pixels(256 * 256 * 4);
+  const ImageView view{pixels.data(), 256, 256, 256 * 4, PixelFormat::rgba8_srgb};
+  EXPECT_EQ(renderer.render(scene, {}, view).error(), "cancelled");
+  held.on_submit = nullptr;
+  EXPECT_TRUE(renderer.render(scene, {}, view).ok());  // the next frame is not cancelled
+}
+
+TEST(PublicRenderer, TheCallersFloatingPointModeIsRestored) {
+  const Scene scene = default_scene();
+  Renderer renderer(RendererOptions{2, {}});
+  std::vector<uint8_t> pixels(64 * 64 * 4);
+  const ImageView view{pixels.data(), 64, 64, 64 * 4, PixelFormat::rgba8_srgb};
+  ASSERT_TRUE(renderer.render(scene, {}, view).ok());
+  volatile float tiny = 1e-38f;
+  const float subnormal = tiny * 1e-3f;  // 0 under flush-to-zero
+  EXPECT_GT(subnormal, 0.0f);
+}
+
+TEST(PublicRenderer, AnEdgePixelUnderSupersamplingMixesCoverageAndBackground) {
+  // One white, unlit-by-specular square covering the left half of a 4x4 image's column 1: with a
+  // transparent black background, colour and alpha are the covered fraction (premultiplied).
+  Scene scene;
+  Mesh quad;
+  quad.positions = {{-1, -1, 0}, {0.25f, -1, 0}, {0.25f, 1, 0}, {-1, 1, 0}};
+  quad.normals.assign(4, {0, 0, 1});
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  scene.meshes.push_back(quad);
+  Material emissive;
+  emissive.ka = emissive.kd = emissive.ks = glm::vec3(0.0f);
+  emissive.emissive = glm::vec3(1.0f);
+  scene.materials.push_back(emissive);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  Camera cam;
+  cam.type = Camera::Type::orthographic;
+  cam.world[3] = glm::vec4(0, 0, 1, 1);
+  cam.xmag = cam.ymag = 1.0f;
+  cam.znear = 0.1f, cam.zfar = 10.0f;
+  scene.cameras.push_back(cam);
+  Renderer renderer(RendererOptions{1, {}});
+  RenderOptions o;
+  o.ssaa = 2;
+  o.background = glm::vec4(0.0f);
+  std::vector<float> pixels(4 * 4 * 4);
+  const ImageView view{pixels.data(), 4, 4, 4 * 16, PixelFormat::rgba32f_linear};
+  ASSERT_TRUE(renderer.render(scene, o, view).ok());
+  // x = 0.25 in NDC is pixel 2.5 of 4: pixel 2 has its left sample column covered (half).
+  const float* p = &pixels[(1 * 4 + 2) * 4];
+  EXPECT_FLOAT_EQ(p[3], 0.5f);
+  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(p[c], 0.5f);
+  EXPECT_FLOAT_EQ(pixels[(1 * 4 + 1) * 4 + 3], 1.0f);
+  EXPECT_FLOAT_EQ(pixels[(1 * 4 + 3) * 4 + 3], 0.0f);
+}
+
+TEST(PublicVersion, MacrosMatchTheLibrary) {
+  EXPECT_STREQ(version(), SPECULA_VERSION_STRING);
+  EXPECT_EQ(SPECULA_VERSION, SPECULA_VERSION_MAJOR * 10000 + SPECULA_VERSION_MINOR * 100 +
+                                 SPECULA_VERSION_PATCH);
+}
+
+}  // namespace
+}  // namespace specula
