@@ -1,0 +1,23 @@
+// Reading a glTF file for the importer: the whole file into memory, the container told by its
+// content (a .glb starts with the magic "glTF"), the GLB header and chunk lengths checked
+// (glTF 2.0 chapter 4 "GLB File Format Specification": a 12-byte header of magic, version 2 and
+// total length, then chunks of (u32 length, u32 type, data), JSON first, BIN optional), then
+// parsed by tinygltf, which also loads external and data-URI buffers. Images are not decoded.
+//
+// Errors: a missing, unreadable, empty or directory path, a file of 4 GiB or more, a bad GLB
+// header or chunk, invalid JSON, a missing or short buffer file and anything else tinygltf
+// refuses throw SceneLoadError naming the file and the problem.
+#pragma once
+
+#include "scene/gltf_import_context.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace specula::gltf {
+
+// The parsed model of `file`; tinygltf's warnings are appended to `warnings`, one per line.
+tinygltf::Model read_gltf_file(const std::filesystem::path& file, std::vector<std::string>& warnings);
+
+}  // namespace specula::gltf
