@@ -66,9 +66,9 @@ TEST(GltfMalformed, EmptyFileIsReported) {
 TEST(GltfMalformed, InvalidJsonIsReported) {
   TempDir dir;
   test::write_text(dir / "broken.gltf", R"({"asset": {"version": "2.0"}, "nodes": [)");
-  expect_error(dir / "broken.gltf", "");
+  expect_error(dir / "broken.gltf", "invalid JSON: parse error at line 1, column 41");
   test::write_text(dir / "garbage.gltf", "\x01\x02 this is not JSON");
-  expect_error(dir / "garbage.gltf", "");
+  expect_error(dir / "garbage.gltf", "invalid JSON: parse error at line 1, column 1");
 }
 
 TEST(GltfMalformed, MissingBinIsReported) {
@@ -83,7 +83,9 @@ TEST(GltfMalformed, ShortBinIsReported) {
   const GltfBuilder g = one_triangle();
   test::write_bytes(dir / "short.bin", g.bin.data(), g.bin.size() / 2);
   test::write_text(dir / "short.gltf", g.json("short.bin"));
-  expect_error(dir / "short.gltf", "");
+  expect_error(dir / "short.gltf", "short.bin has " + std::to_string(g.bin.size() / 2) +
+                                       " bytes, but the buffer's byteLength is " +
+                                       std::to_string(g.bin.size()));
 }
 
 TEST(GltfMalformed, OutOfRangeAccessorIsReported) {
@@ -97,7 +99,7 @@ TEST(GltfMalformed, OutOfRangeIndicesAccessorIsReported) {
   TempDir dir;
   GltfBuilder g = one_triangle();
   g.meshes[0] = R"({"primitives": [{"attributes": {"POSITION": 0}, "indices": 9}]})";
-  expect_error(g.write_gltf(dir.path, "indices-accessor"), "");
+  expect_error(g.write_gltf(dir.path, "indices-accessor"), "primitive indices accessor out of bounds");
 }
 
 TEST(GltfMalformed, IndexBeyondTheVertexCountIsReported) {
@@ -143,7 +145,7 @@ TEST(GltfMalformed, OutOfRangeBufferViewAndBufferAreReported) {
   expect_error(g.write_gltf(dir.path, "viewindex"), "bufferView 5 is out of range");
   g = one_triangle();
   g.views[0] = R"({"buffer": 3, "byteOffset": 0, "byteLength": 36})";
-  expect_error(g.write_gltf(dir.path, "bufferindex"), "");
+  expect_error(g.write_gltf(dir.path, "bufferindex"), "bufferView 0: buffer 3 is out of range");
 }
 
 TEST(GltfMalformed, NanAndInfinitePositionsAreReported) {
@@ -187,7 +189,7 @@ TEST(GltfMalformed, BadMeshCameraMaterialAndLightIndicesAreReported) {
   expect_error(g.write_gltf(dir.path, "mesh"), "mesh index 6 is out of range");
   g = one_triangle();
   g.nodes[0] = R"({"mesh": 0, "camera": 2})";
-  expect_error(g.write_gltf(dir.path, "camera"), "");
+  expect_error(g.write_gltf(dir.path, "camera"), "camera index 2 is out of range (the file has 0 cameras)");
   g = one_triangle();
   g.meshes[0] = R"({"primitives": [{"attributes": {"POSITION": 0}, "material": 4}]})";
   expect_error(g.write_gltf(dir.path, "material"), "material index 4 is out of range");
