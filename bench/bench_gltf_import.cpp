@@ -2,26 +2,22 @@
 // one core; the importer is single-threaded) and a small textured model (Duck), from the shared
 // models folder. Each iteration is a full import_gltf: file read, JSON parse, validation, decode.
 //   build/bin/bench_gltf_import --benchmark_repetitions=5
-// The models folder is ../shared/models beside the project, or $SPECULA_MODELS_DIR.
+// The models folder is the CMake cache variable SPECULA_MODELS_DIR (as for the tests).
 #include "scene/gltf_import.h"
 
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 namespace {
 
-std::filesystem::path models_dir() {
-  if (const char* env = std::getenv("SPECULA_MODELS_DIR")) return env;
-  // This file is <project>/bench/bench_gltf_import.cpp; the models are <project>/../shared/models.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "shared" / "models";
-}
-
 void import_model(benchmark::State& state, const char* relative) {
-  const std::filesystem::path file = models_dir() / relative;
+  const std::filesystem::path file = std::filesystem::path(SPECULA_MODELS_DIR) / relative;
   if (!std::filesystem::exists(file)) {
-    state.SkipWithError(("model not found (set SPECULA_MODELS_DIR): " + file.string()).c_str());
+    state.SkipWithError(("model not found: " + file.string() +
+                         " (get the Khronos glTF-Sample-Assets models and configure with "
+                         "-DSPECULA_MODELS_DIR=/path/to/models)")
+                            .c_str());
     return;
   }
   uint64_t triangles = 0;
