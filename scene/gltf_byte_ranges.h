@@ -26,11 +26,13 @@ const unsigned char* view_bytes(const GltfSource& source, int view_index, size_t
 size_t element_stride(const GltfSource& source, int view_index, size_t element_size,
                       const std::string& context);
 
+// The most elements an accessor without a bufferView may claim: nothing in the file bounds the
+// size of its zeros.
+inline constexpr size_t kMaxUnbackedElements = size_t(1) << 22;
+
 // The checked bytes behind accessor `a` (`where` names it in messages), or nullptr when it has
 // no bufferView (all zeros until sparse values replace some) or no elements; sets `stride`.
-// An accessor without a bufferView may not claim more than kMaxUnbackedElements elements, since
-// nothing in the file bounds its size. Call it before allocating anything for the accessor.
-inline constexpr size_t kMaxUnbackedElements = size_t(1) << 22;
+// Call it before allocating anything for the accessor.
 const unsigned char* accessor_bytes(const GltfSource& source, const tinygltf::Accessor& a,
                                     size_t element_size, const std::string& where, size_t& stride);
 
