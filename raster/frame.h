@@ -1,18 +1,24 @@
-// A frame of the rasterizer: the API raster/pipeline.cpp (and tests, benchmarks) code against.
+// A frame of the rasterizer: the API that the renderer's pipeline (and tests, benchmarks) code
+// against; it takes clip-space vertices, so the vertex pass is the caller's.
 //
-// Stages, each a separate pass so that its time is real (FrameStats):
-//   1. setup + binning  Frame::prepare(): per draw, vertices to screen (raster/snap.h: snapped
-//                       once to 24.8 fixed point), near/far and guard-band clipping
-//                       (raster/clip.h), triangle setup eight at a time in lanes
-//                       (raster/triangle_setup.h), binning into 64x64-sample tiles.
-//   2. rasterization    per tile: scanline spans, exact top-left rule, reversed-Z depth test,
-//                       written into the tile's visibility buffer (depth + triangle per sample).
-//                       Draws with `needs_discard` ask the shader's discard() here.
-//   3. shading          per tile: the visible samples, grouped by draw, in full batches of 8
-//                       (lanes from different triangles of one draw); each sample shaded once.
-//   4. resolve          per tile: ssaa average, into the caller's RGBA8 (sRGB) or RGBA32F.
-// Stages 2-4 run per tile with per-tile state only (TileWorker), so tiles can be rendered from
-// any thread in any order with the same bytes; each tile draws its triangles in submission order.
+// Stages, each a separate pass so that its time is real (FrameStats), each in its own file:
+//   1. setup + binning  Frame::prepare() (raster/draw_setup.cpp): per draw, vertices to screen
+//                       (raster/snap.h: snapped once to 24.8 fixed point), near/far and
+//                       guard-band clipping (raster/clip.h), triangle setup eight at a time in
+//                       lanes (raster/triangle_setup.h), binning into 64x64-sample tiles
+//                       (raster/binning.h).
+//   2. rasterization    per tile (raster/tile_raster.cpp): scanline spans, exact top-left rule,
+//                       reversed-Z depth test, written into the tile's visibility buffer (depth +
+//                       triangle per sample). Draws with `needs_discard` ask the shader's
+//                       discard() here.
+//   3. shading          per tile (raster/tile_shade.cpp): the visible samples, grouped by draw,
+//                       in full batches of 8 (lanes from different triangles of one draw); each
+//                       sample shaded once.
+//   4. resolve          per tile (raster/tile_resolve.cpp): ssaa average, into the caller's
+//                       RGBA8 (sRGB) or RGBA32F.
+// Stages 2-4 run per tile with per-tile state only (TileWorker; the tile driver is
+// raster/frame.cpp), so tiles can be rendered from any thread in any order with the same bytes;
+// each tile draws its triangles in submission order.
 //
 // What the pipeline must provide, per draw (DrawInput):
 //   - clip-space positions, one glm::vec4 per vertex, OpenGL conventions: a right-handed camera

@@ -22,6 +22,8 @@
 #include "raster/depth_bound.h"
 #include "raster/fixed_point.h"
 #include "raster/frame_state.h"
+#include "raster/tile_buffers.h"
+#include "raster/tile_passes.h"
 #include "raster/small_triangle_raster.h"
 #include "raster/visibility_writer.h"
 #include "shading/lanes.h"
@@ -294,8 +296,8 @@ template <RasterWrites kWrites>
 
 // Draws one binned triangle into the tile's visibility buffer by the path for its size and returns
 // its depth-test passes per lane. Each path is its own function, so that each one's values get
-// the registers (one function holding all three spilled much of the small path's set-up).
-// Inlined into the bin loop (a call per small triangle cost its set-up a quarter more).
+// the registers (one function holding all three would spill much of the small path's set-up).
+// Inlined into the bin loop (a call per small triangle would be a sizeable part of its set-up).
 template <RasterWrites kWrites>
 [[gnu::always_inline]] inline I8 draw_triangle(const Frame::State& frame, const RasterTriangle& t,
                                                const TileBounds& tile, const ShaderCalls& shader,
@@ -327,7 +329,7 @@ template <RasterWrites kWrites>
 void prefetch_raster_records(const Frame::State& frame, int tile) {
   if (tile >= frame.num_tiles()) return;
   const RasterTriangle* triangles = frame.triangles.data();
-  for (const uint32_t s : frame.bin(tile)) __builtin_prefetch(&triangles[s]);
+  for (const uint32_t s : frame.bins.of(tile)) __builtin_prefetch(&triangles[s]);
 }
 
 namespace {
@@ -341,9 +343,9 @@ void rasterize_bin(const Frame::State& frame, int tile, const ShaderCalls& shade
   I8 passed(0);  // depth-test passes per lane (< 2^31: at most one per triangle and sample)
   // The bin holds slots into the frame's triangle array: the reads are scattered (mostly misses
   // to L3 or memory), so each record is prefetched kPrefetch triangles ahead, and the first
-  // kPrefetch before the loop (without them every tile began with that many misses in a row).
+  // kPrefetch before the loop (without them every tile would begin with that many misses in a row).
   constexpr std::size_t kPrefetch = 32;
-  const std::span<const uint32_t> bin = frame.bin(tile);
+  const std::span<const uint32_t> bin = frame.bins.of(tile);
   const RasterTriangle* triangles = frame.triangles.data();
   for (std::size_t i = 0; i < std::min(kPrefetch, bin.size()); ++i) __builtin_prefetch(&triangles[bin[i]]);
   for (std::size_t i = 0; i < bin.size(); ++i) {

@@ -7,6 +7,8 @@
 #include <cstring>
 
 #include "raster/frame_state.h"
+#include "raster/tile_buffers.h"
+#include "raster/tile_passes.h"
 #include "raster/lane_pack.h"
 #include "raster/srgb.h"
 #include "shading/lanes.h"

@@ -9,6 +9,8 @@
 #include <algorithm>
 
 #include "raster/frame_state.h"
+#include "raster/tile_buffers.h"
+#include "raster/tile_passes.h"
 #include "raster/lane_pack.h"
 #include "shading/lanes.h"
 
@@ -21,12 +23,12 @@ namespace specula::raster {
 // with 3 varyings (a 64-byte record on a 64-byte line), two for 6 (96 bytes from a 32-byte
 // boundary).
 void prefetch_shade_records(const Frame::State& frame, int tile) {
-  if (tile >= frame.num_tiles() || frame.bin_empty(tile)) return;
+  if (tile >= frame.num_tiles() || frame.bins.empty(tile)) return;
   const int nv = frame.desc.num_varyings, stride = plane_stride(nv);
   const float* planes = frame.planes.data();
   const std::uintptr_t bytes = static_cast<std::uintptr_t>(plane_fields(nv)) * sizeof(float);
   constexpr std::uintptr_t kLine = 64;
-  for (const uint32_t s : frame.bin(tile)) {
+  for (const uint32_t s : frame.bins.of(tile)) {
     const auto record = reinterpret_cast<std::uintptr_t>(planes + static_cast<std::size_t>(s) * stride);
     for (std::uintptr_t line = record & ~(kLine - 1); line < record + bytes; line += kLine)
       __builtin_prefetch(reinterpret_cast<const void*>(line));
@@ -35,15 +37,14 @@ void prefetch_shade_records(const Frame::State& frame, int tile) {
 
 void shade_tile(const Frame::State& frame, int tile, const ShaderCalls& shader,
                 TileWorker::State& w) {
-  if (frame.bin_empty(tile)) return;
+  if (frame.bins.empty(tile)) return;
   const int tx0 = (tile % frame.tiles_x) * kTileSize, ty0 = (tile / frame.tiles_x) * kTileSize;
-  const uint32_t draw_first = frame.slot_draw[frame.bin_first_slot(tile)],
-                 draw_last = frame.slot_draw[frame.bin_last_slot(tile)];
+  const uint32_t draw_first = frame.slot_draw[frame.bins.first_slot(tile)],
+                 draw_last = frame.slot_draw[frame.bins.last_slot(tile)];
 
   // Again, though the tile loop prefetched these records one tile ahead: by now the resolve and
   // the raster pass have pushed many out of L1 into L2, and this brings them back before the
-  // batches need them. Dropping it (doing the first tile's in the loop instead) measured 3-7 %
-  // slower a frame at 10x10 with 3 attributes (bench_ab.sh, 2026-12-20).
+  // batches need them (it also covers a range's first tile, which nothing prefetched).
   prefetch_shade_records(frame, tile);
 
   // Visible samples, row-major: `sample` (index in the tile), `slot` and `depth` (its bits),

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "raster/frame_state.h"
+#include "raster/tile_buffers.h"
 #include "raster/interpolate.h"
 #include "shading/lanes.h"
 
@@ -27,12 +28,12 @@ struct TriangleInTile {
 // What the raster pass writes for each sample that passes the depth test: its depth and its
 // triangle's slot (the visibility buffer the shade pass reads); the same once the draw's
 // discard() has kept it; or the depth alone (Frame::rasterize_tiles: a depth pass, which nothing
-// shades: the slot's masked store was one of a block's two).
+// shades, so it skips the slot's masked store, one of a block's two).
 enum class RasterWrites { visibility, visibility_discard, depth };
 
 // The depth test and write of one triangle; `passed` counts its depth-test passes per lane (a
-// count in a local object stays in a register; adding into the caller's, in memory, made each
-// block wait for the previous block's store). visibility_discard: the draw's shader discards (its
+// count in a local object stays in a register; adding into the caller's, in memory, would make
+// each block wait for the previous block's store). visibility_discard: the draw's shader discards (its
 // call in the loop would make every vector value spill, so the common case is a separate
 // instance without it). Construct one per triangle, locally, in the function that walks its
 // samples.
@@ -68,7 +69,7 @@ struct VisibilityWriter {
   // x a multiple of 8: an aligned full-width read-modify-write (blocks never cross a 64-sample tile
   // row). z holds NaN in the lanes to leave alone: NaN >= old is false, so the one compare is the
   // coverage and the depth test, and the compiler takes it as the blend mask as it is (an AND of
-  // two masks made it re-derive the mask from its sign bits, one more instruction per block).
+  // two masks would make it re-derive the mask from its sign bits, one more instruction per block).
   void write8_at(int i, int x, int y, F8 z) {
     const F8 old = F8::load(&w.depth[i]);
     M8 pass = z >= old;
