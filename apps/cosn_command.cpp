@@ -1,5 +1,5 @@
-// `specula cosn accuracy|bench|stability`: the cos^n method library measured against exact pow
-// (issue 2). This file registers the subcommands and holds their shared option handling.
+// `specula cosn accuracy|bench|stability`: the cos^n method library measured against exact pow.
+// This file registers the subcommands and holds their shared option handling.
 #include <unistd.h>
 
 #include <cerrno>

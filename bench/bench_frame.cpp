@@ -13,10 +13,10 @@
 //                 schlick (the cheapest method: the floor of the shading stage);
 //                 shade/ of the same scenes: the shade pass alone (FrameStats::shade_seconds)
 //                 of pow-float, auto, schlick and no highlight (ks = 0) drawn in turn in one
-//                 loop, so that load on the machine hits all four alike (issue 5's figure:
-//                 counter speedup = pow-float / auto, floor = pow-float / schlick, ceiling =
-//                 pow-float / no highlight; each pass's fastest frame, the least disturbed
-//                 one); and shader/: shade_phong_blinn alone on eight-lane batches of a
+//                 loop, so that load on the machine hits all four alike (the figures of
+//                 --cosn auto's gain: counter speedup = pow-float / auto, floor = pow-float /
+//                 schlick, ceiling = pow-float / no highlight; each pass's fastest frame, the
+//                 least disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of a
 //                 sphere's visible half, ns per eight lanes (the shader without interpolation)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
       for (auto [w, h] : sizes)
         for (const char* cosn : {"exact", "auto"})
           add({scene, w, h, 4, 32.0f, ShadingModel::blinn, cosn});
-    // The auto-vs-exact comparison of the shading stage (issue 5): scene drawn again each time.
+    // The auto-vs-exact comparison of the shading stage: the scene drawn again each time.
     // schlick (about 1 ns per eight lanes, the cheapest method) shows the floor: the shading
     // stage without the cost of cos^n, which no method can go below.
     for (const char* scene : {"default", "large"})

@@ -1,8 +1,8 @@
 // An allocator whose value-less construct() default-initialises, so vector::resize() of trivial
 // types leaves the new elements uninitialised instead of zeroing them. Frame::prepare sizes its
 // per-triangle arrays for every submitted triangle but writes only the ones setup keeps (about
-// half of a closed mesh is back-facing): zeroing them cost a memset of the whole array and a
-// first-touch page fault on every page (measured: memset 12% of a 1M-triangle frame).
+// half of a closed mesh is back-facing): zeroing them would cost a memset of the whole array and
+// a first-touch page fault on every page, a sizeable part of a 1M-triangle frame.
 #pragma once
 
 #include <memory>

@@ -2,9 +2,9 @@
 // type (frame.h's shader_calls instantiates it): interpolate eight samples, shade them, store the
 // colours. The shader's shade() is inlined into the loop, so the type erasure costs one indirect
 // call per group instead of one per batch, and a batch's attributes need not go through memory
-// to reach the shader (a call per batch took a fixed ~30 ns per 8 samples whatever the shader
-// did; the call and the PixelBatch round trip were most of it). Internal to raster/: tile_shade.cpp
-// fills the ShadeGroup.
+// to reach the shader (a call per batch, with its PixelBatch round trip, would cost a fixed
+// amount per 8 samples, as much as a cheap shader's whole work). Internal to raster/:
+// tile_shade.cpp fills the ShadeGroup.
 #pragma once
 
 #include <algorithm>
@@ -73,7 +73,8 @@ void shade_group(const Shader& shader, const ShadeGroup& g) {
   }
 }
 
-// shade_group with the common varying counts fixed at compile time (pipeline.cpp: 3, 7; 6, 10).
+// shade_group with the common varying counts fixed at compile time (the Phong/Blinn pipeline's:
+// normal 3, with RGBA colour 7; with the world position 6, 10).
 template <class Shader>
 void shade_group_any(const Shader& shader, const ShadeGroup& g) {
   switch (g.num_varyings) {

@@ -137,7 +137,7 @@ unsigned setup_triangles(const SetupVertices& v, const SetupRecords& records, I8
   field[kPlaneFront] = select(front, F8(1.0f), F8(0.0f));
   field[kPlaneInvW] = q0, field[kPlaneInvW + 1] = qx, field[kPlaneInvW + 2] = qy;
   // a/w planes. The vertices' varyings four at a time: a 16-byte read per lane and vertex and a
-  // transpose (a gather per varying and vertex cost ~12 cycles each, a third of setup), where
+  // transpose (a gather per varying and vertex would take about a third of setup), where
   // the read stays inside the varyings (floats past the chunk's last varying are read and
   // ignored); the draw's last vertices take gathers.
   const I8 largest = max(max(i0, i1), i2);  // inactive lanes hold index 0

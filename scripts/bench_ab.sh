@@ -5,8 +5,8 @@
 # (each run: 2 repetitions of --benchmark_min_time=0.2), so that drift of the machine's speed hits
 # all binaries alike; prints per benchmark and binary the min and the median cpu time in ms.
 # On a shared machine, run it alone on a core (e.g. `taskset -c 1`, everything else pinned to the
-# other cores): without that, alternated runs on a 2-core VM spread by +-10 %. Counters named
-# *_ms (per-stage times) are printed too, as medians.
+# other cores): without that, alternated runs on a small shared VM spread too widely to compare
+# within a few per cent. Counters named *_ms (per-stage times) are printed too, as medians.
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: $0 FILTER ROUNDS BIN..." >&2; exit 2; }
 filter=$1 rounds=$2

@@ -1,4 +1,4 @@
-// `--cosn auto` (issue 5): the cheapest method whose certified bound keeps every 8-bit level
+// `--cosn auto`: the cheapest method whose certified bound keeps every 8-bit level
 // within the tolerance. The property: the auto render differs from the exact-pow render of the
 // same frame by at most the tolerance (1 level), on the default scene and on every shared model;
 // and auto really picks something cheaper than exact where it can.

@@ -1,6 +1,6 @@
 // Frame::prepare()'s memory grows with the triangles, not with draws x triangles: the bin entries
-// of a frame of many draws were reallocated (and copied) once per draw. Counted here through the
-// global operator new of this test executable.
+// of a frame of many draws are not reallocated (and copied) once per draw. Counted here through
+// the global operator new of this test executable.
 #include <gtest/gtest.h>
 
 #include <atomic>

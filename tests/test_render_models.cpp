@@ -1,7 +1,7 @@
 // Every glTF sample model in ../shared/models (skipped when the folder is absent): the exact
 // render is within one 8-bit level of the double reference (this covers double-sided materials,
 // negative scales, vertex colours, spot lights, orthographic cameras), and the --cosn auto
-// render is within one level of the exact one (issue 5).
+// render is within one level of the exact one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
