@@ -19,3 +19,10 @@ foreach(src ${SPECULA_TESTS})
   target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Comments state contracts and reasons, never history (scripts/check_comments.py), and the
+# checker's own samples of what must and must not be reported.
+add_test(NAME CommentsStateContracts
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py)
+add_test(NAME CommentsCheckerSelfTest
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
