@@ -6,9 +6,17 @@ file(GLOB SPECULA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sup
 add_library(specula_test_support STATIC ${SPECULA_TEST_SUPPORT})
 target_link_libraries(specula_test_support PUBLIC specula_internal GTest::gtest)
 target_include_directories(specula_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-# Where the shared Khronos sample models live (tests skip with a message when it is absent).
+# The Khronos glTF sample models (tests that read them skip, saying how to get them, when the
+# folder is absent or empty). bench/CMakeLists.txt declares the same cache variable.
+if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/models")
+  set(SPECULA_DEFAULT_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models")
+else()
+  set(SPECULA_DEFAULT_MODELS_DIR "")
+endif()
+set(SPECULA_MODELS_DIR "${SPECULA_DEFAULT_MODELS_DIR}" CACHE PATH
+    "Folder of the Khronos glTF sample models (<Model>/glTF/<Model>.gltf); empty: tests that need them skip")
 target_compile_definitions(specula_test_support PUBLIC
-  SPECULA_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+  SPECULA_MODELS_DIR="${SPECULA_MODELS_DIR}"
   $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
 
 # One executable per tests/test_*.cpp, each test case registered with ctest.
@@ -19,3 +27,10 @@ foreach(src ${SPECULA_TESTS})
   target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Comments state contracts and reasons, never history (scripts/check_comments.py), and the
+# checker's own samples of what must and must not be reported.
+add_test(NAME CommentsStateContracts
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py)
+add_test(NAME CommentsCheckerSelfTest
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
