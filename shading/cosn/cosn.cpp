@@ -13,9 +13,14 @@
 
 namespace specula::cosn {
 
+// The registry, the one place that lists the methods. Each is defined in its family's .cpp;
+// adding a method is defining it there and naming it in these two lists.
+extern const Method kExact, kPowFloat, kSquareMultiply, kExp2PolyPrecise, kExp2PolyMid,
+    kExp2PolyFast, kLimitCorrected, kLimit, kLimitK8, kLimitK4, kSg, kTable, kSchlick;
+
 namespace {
 // Table order: the references first, then roughly from most to least accurate.
-const std::array<const Method*, 13> kMethods = {
+const std::array kMethods = {
     &kExact,          &kPowFloat, &kSquareMultiply, &kExp2PolyPrecise, &kExp2PolyMid,
     &kExp2PolyFast,   &kLimitCorrected, &kLimit, &kLimitK8, &kLimitK4, &kSg, &kTable,
     &kSchlick,
@@ -28,6 +33,10 @@ const Method* find_method(std::string_view name) {
   for (const Method* m : kMethods)
     if (m->name == name) return m;
   return nullptr;
+}
+
+std::string_view to_string(BoundKind kind) {
+  return kind == BoundKind::certified ? "certified" : "estimated";
 }
 
 double reference(double x, double n) {

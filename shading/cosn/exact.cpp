@@ -3,7 +3,7 @@
 // Formula: (float) std::pow((double) x, n), n kept in double.  Source: the C library (glibc pow,
 // correctly rounded in practice).  Cost: eight scalar pow calls (~100-140 ns per eight lanes).
 // Error over x in [0, 1], every n: only the final rounding to float (<= 2^-25) and the flush of
-// results below 2^-24; measured max abs error <= 6.0e-8 for all n (specula cosn accuracy).
+// results below 2^-24 (measured: docs/data/cosn_accuracy.csv, README "cos^n methods").
 // Bound: 2^-24 (the flush), certified.  Valid for every x and n in [0, 10000].
 #include <cmath>
 
@@ -12,9 +12,14 @@
 namespace specula::cosn {
 namespace {
 
-Prepared prepare_exact(double n) {
-  Prepared p = detail::prepared_for(kExact, n);
-  detail::put_double(p, 0, detail::clamp_exponent(n));
+struct ExactConstants {
+  static constexpr Family kFamily = Family::exact;
+  double n;  // the clamped exponent, kept in double
+};
+
+Prepared prepare_exact(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
+  p.set_constants(ExactConstants{detail::clamp_exponent(n)});
   // Rounding to float is <= 2^-25; the flush loses < 2^-24; they never apply to the same lane.
   p.bound = detail::kFlushError;
   p.zero_below = detail::zero_region_of_monotone(p);
@@ -23,7 +28,7 @@ Prepared prepare_exact(double n) {
 
 struct ExactKernel {
   double n;
-  explicit ExactKernel(const Prepared& p) : n(detail::get_double(p, 0)) {}
+  explicit ExactKernel(const Prepared& p) : n(p.constants<ExactConstants>().n) {}
   F8 operator()(F8 x) const {
     alignas(32) float in[8], out[8];
     x.store(in);
@@ -34,7 +39,9 @@ struct ExactKernel {
 
 }  // namespace
 
-const Method kExact{"exact", "(float) std::pow((double) x, n)", "C library pow (double)", 99.0,
-                    prepare_exact, detail::eval_lanes<ExactKernel>, detail::eval_span<ExactKernel>};
+extern const Method kExact{{"exact", "(float) std::pow((double) x, n)", "C library pow (double)",
+                            BoundKind::certified, 99.0},
+                           Family::exact, prepare_exact, detail::eval_lanes<ExactKernel>,
+                           detail::eval_span<ExactKernel>};
 
 }  // namespace specula::cosn

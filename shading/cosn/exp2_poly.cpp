@@ -6,12 +6,9 @@
 // (2, 3), mid (4, 3), precise (7, 5).  Source: the reduction of musl logf/exp2f (Szabolcs Nagy,
 // 2017), coefficients fitted here; the n-independent relative-error argument is in exp2_log2.h.
 // Cost (n >= 1/4, the short path below): deg Q + deg P + 2 fma/mul plus 12 other lane ops
-// (mid: 23 in all); README "cos^n methods" has the measured ns per eight lanes against SLEEF
-// powf8_u10 and libmvec.
-// Certified bound (every n in [0, 10000]; n-independent): fast 1.010e-3, mid 8.82e-5,
-// precise 4.37e-7 (pow_exp2_log2_bound_weighted).  Measured max abs error, n in {0.5 .. 1000}
-// (specula cosn accuracy): fast 4.2e-4 (n = 0.5) .. 9.7e-4 (n = 8) .. 4.2e-4 (n = 1000);
-// mid 7.1e-5 (n = 0.5) .. 8.4e-5 (n = 8) .. 8.0e-5 (n = 1000); precise <= 1.7e-7.
+// (mid: 23 in all).
+// Bound: certified, every n in [0, 10000] and independent of n (pow_exp2_log2_bound_weighted
+// over the fitted polynomials' errors); measured errors: docs/data/cosn_accuracy.csv.
 // Valid for every x and n in [0, 10000]; subnormal x handled exactly in IEEE mode for n < 1/4
 // (read as 0 under DAZ; for n >= 1/4 their x^n < 2^-31 flushes); no subnormal intermediates.
 #include <algorithm>
@@ -72,17 +69,22 @@ double short_path_threshold(double n, double log_rel, double exp_weighted) {
   return x0f;
 }
 
-// c[0] = x0 (short_path_threshold) and k = 1 where the short path applies (n >= 1/4).
+struct Exp2PolyConstants {
+  static constexpr Family kFamily = Family::exp2_poly;
+  bool short_path;  // n >= kShortPathFrom
+  float x0;         // the short path's threshold (short_path_threshold); 0 without it
+};
+
 Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
   Prepared p = detail::prepared_for(m, n);
   const double log_rel = q_err + detail::kPolySlack, exp_weighted = p_err + detail::kPolySlack;
   // The Horner rounding of P (relative 2u of a value <= 1) is absolute <= kPolySlack.
   p.bound = detail::pow_exp2_log2_bound_weighted(log_rel, exp_weighted);
+  p.set_constants(Exp2PolyConstants{false, 0.0f});
   if (p.n >= kShortPathFrom) {
-    p.k = 1;
     const double nc = detail::clamp_exponent(n);
     const double x0 = short_path_threshold(nc, log_rel, exp_weighted);
-    p.c[0] = static_cast<float>(x0);
+    p.set_constants(Exp2PolyConstants{true, static_cast<float>(x0)});
     // Below x0 the result is 0 where the true value is up to x0^n (a little above 2^-24): that
     // replaces the flush's share of the bound.
     const double zeroed = std::pow(x0, nc) * (1.0 + 1e-9);
@@ -91,14 +93,14 @@ Prepared prepare_tier(const Method& m, double n, double q_err, double p_err) {
   return p;
 }
 
-Prepared prepare_fast(double n) {
-  return prepare_tier(kExp2PolyFast, n, k::kLog2Q2RelError, k::kExp2C3WeightedError);
+Prepared prepare_fast(const Method& self, double n) {
+  return prepare_tier(self, n, k::kLog2Q2RelError, k::kExp2C3WeightedError);
 }
-Prepared prepare_mid(double n) {
-  return prepare_tier(kExp2PolyMid, n, k::kLog2Q4RelError, k::kExp2C3WeightedError);
+Prepared prepare_mid(const Method& self, double n) {
+  return prepare_tier(self, n, k::kLog2Q4RelError, k::kExp2C3WeightedError);
 }
-Prepared prepare_precise(double n) {
-  return prepare_tier(kExp2PolyPrecise, n, k::kLog2Q7RelError, k::kExp2C5WeightedError);
+Prepared prepare_precise(const Method& self, double n) {
+  return prepare_tier(self, n, k::kLog2Q7RelError, k::kExp2C5WeightedError);
 }
 
 // One tier: log2 polynomial Q, exp2 polynomial P with P(0) = 1 exactly (kExp2C*).
@@ -108,8 +110,8 @@ Prepared prepare_precise(double n) {
 // f = 0 and P(0) = 1 give exactly 1). x0 makes every kept result >= 2^-24 (no flush) and keeps
 // t >= -25 (a normal 2^i). Lanes below x0 compute finite garbage from their bits (negative x,
 // -NaN) that the mask drops; +NaN clamps to 1 and is dropped too. The compare runs beside the
-// polynomials instead of after them, which shortens the dependency chain (~12 % faster than a
-// lower clamp of x plus a flush of y). For x in [x0, 1) the results are the general path's bit
+// polynomials instead of after them, which shortens the dependency chain (no lower clamp of x
+// and no flush of y on it). For x in [x0, 1) the results are the general path's bit
 // for bit. y <= 1 without a min: t <= 0; for t in [-1/2, 0] (i = 0) the last Horner step is
 // fma(R(f), f, 1) with R > 0 (R ~ ln 2) and f <= 0, which rounds to at most 1; for i <= -1,
 // y <= P(1/2)/2 (tests/test_cosn_contract.cpp checks every float where t is in [-1/2, 0]).
@@ -119,7 +121,10 @@ struct Exp2LogKernel {
   static constexpr int32_t kOneBits = std::bit_cast<int32_t>(1.0f);
   F8 n, x0;
   bool short_path;
-  explicit Exp2LogKernel(const Prepared& p) : n(p.n), x0(p.c[0]), short_path(p.k == 1) {}
+  explicit Exp2LogKernel(const Prepared& p)
+      : n(p.n),
+        x0(p.constants<Exp2PolyConstants>().x0),
+        short_path(p.constants<Exp2PolyConstants>().short_path) {}
   F8 operator()(F8 x) const {
     if (!short_path) return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P));
     // The upper clamp in integer lanes (the same order as floats for x >= 0; negative x keep
@@ -135,18 +140,23 @@ using PreciseKernel = Exp2LogKernel<k::kLog2Q7, k::kExp2C5>;
 
 }  // namespace
 
-const Method kExp2PolyFast{"exp2-poly-fast", "exp2(n log2 x), log2 deg 3, exp2 deg 3 (minimax)",
-                           "minimax fit (this project), musl reduction (Nagy 2017)", 4.6,
-                           prepare_fast, detail::eval_lanes<FastKernel>,
-                           detail::eval_span<FastKernel>};
-const Method kExp2PolyMid{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
-                          "minimax fit (this project), musl reduction (Nagy 2017)", 5.2,
-                          prepare_mid, detail::eval_lanes<MidKernel>,
-                          detail::eval_span<MidKernel>};
-const Method kExp2PolyPrecise{"exp2-poly-precise",
-                              "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
-                              "minimax fit (this project), musl reduction (Nagy 2017)", 6.8,
-                              prepare_precise, detail::eval_lanes<PreciseKernel>,
-                              detail::eval_span<PreciseKernel>};
+extern const Method kExp2PolyFast{{"exp2-poly-fast",
+                                   "exp2(n log2 x), log2 deg 3, exp2 deg 3 (minimax)",
+                                   "minimax fit (this project), musl reduction (Nagy 2017)",
+                                   BoundKind::certified, 4.6},
+                                  Family::exp2_poly, prepare_fast, detail::eval_lanes<FastKernel>,
+                                  detail::eval_span<FastKernel>};
+extern const Method kExp2PolyMid{{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
+                                  "minimax fit (this project), musl reduction (Nagy 2017)",
+                                  BoundKind::certified, 5.2},
+                                 Family::exp2_poly, prepare_mid, detail::eval_lanes<MidKernel>,
+                                 detail::eval_span<MidKernel>};
+extern const Method kExp2PolyPrecise{{"exp2-poly-precise",
+                                      "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
+                                      "minimax fit (this project), musl reduction (Nagy 2017)",
+                                      BoundKind::certified, 6.8},
+                                     Family::exp2_poly, prepare_precise,
+                                     detail::eval_lanes<PreciseKernel>,
+                                     detail::eval_span<PreciseKernel>};
 
 }  // namespace specula::cosn

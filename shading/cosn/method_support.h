@@ -1,11 +1,11 @@
 // Pieces every cos^n method shares: the contract applied to a raw result, exponent clamping,
-// float rounding constants, and the declarations of the method objects that cosn.cpp lists.
+// float rounding constants, the two eval entries written over a kernel, and the error
+// estimate of methods whose bound is not derived analytically.
 // Internal to shading/cosn (not part of the cosn.h API).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 
 #include "shading/cosn/cosn.h"
 
@@ -30,14 +30,6 @@ inline Prepared prepared_for(const Method& m, double n) {
   p.method = &m;
   p.n = static_cast<float>(clamp_exponent(n));
   return p;
-}
-
-// A double kept in two of Prepared::c's floats (slots c[i], c[i+1]).
-inline void put_double(Prepared& p, int i, double v) { std::memcpy(&p.c[i], &v, sizeof v); }
-inline double get_double(const Prepared& p, int i) {
-  double v;
-  std::memcpy(&v, &p.c[i], sizeof v);
-  return v;
 }
 
 // The contract applied to y, a method's value of x^n that is meaningful for x in (0, 1):
@@ -79,13 +71,8 @@ float zero_region_of_monotone(const Prepared& p);
 
 // Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x
 // and log-spaced in 1 - x) and golden-section refinement around the largest samples. An
-// ESTIMATE, not a proof: methods that use it say so.
+// ESTIMATE, not a proof: methods that use it have BoundKind::estimated.
 double sampled_max_error(double n, double (*f)(const Prepared& p, double x), const Prepared& p);
 
 }  // namespace specula::cosn::detail
 
-namespace specula::cosn {
-// The method objects (one family per .cpp), listed in order by cosn.cpp.
-extern const Method kExact, kPowFloat, kSquareMultiply, kSchlick, kLimit, kLimitK4, kLimitK8,
-    kLimitCorrected, kSg, kExp2PolyFast, kExp2PolyMid, kExp2PolyPrecise, kTable;
-}  // namespace specula::cosn

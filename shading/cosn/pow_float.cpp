@@ -8,10 +8,10 @@
 // becomes an absolute error <= 2^t ln2 |t| e_l <= 0.37 e_l of the result.
 // Source: the classic atanh series for log (e.g. Abramowitz & Stegun 4.1.28, 1964) and the
 // reduction of glibc powf (Szabolcs Nagy, 2017: evaluate in double, round once).
-// Cost: ~35 double-lane ops incl. one division (~22 ns per eight lanes, README).
+// Cost: ~35 double-lane ops incl. one division.
 // Error: one float rounding of a value in [0.7, 1.42] (<= 2^-24 relative) plus < 1e-11 from the
-// double evaluation, or the flush below 2^-24. Certified bound 2^-24 + 1e-11; measured max abs
-// error 6.0e-8 for every n (specula cosn accuracy). Valid for every x and n in [0, 10000].
+// double evaluation, or the flush below 2^-24. Bound 2^-24 + 1e-11, certified (measured errors:
+// docs/data/cosn_accuracy.csv). Valid for every x and n in [0, 10000].
 #include <cmath>
 
 #include "shading/cosn/method_support.h"
@@ -19,9 +19,14 @@
 namespace specula::cosn {
 namespace {
 
-Prepared prepare_pow_float(double n) {
-  Prepared p = detail::prepared_for(kPowFloat, n);
-  detail::put_double(p, 0, detail::clamp_exponent(n));
+struct PowFloatConstants {
+  static constexpr Family kFamily = Family::pow_float;
+  double n;  // the clamped exponent, kept in double
+};
+
+Prepared prepare_pow_float(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
+  p.set_constants(PowFloatConstants{detail::clamp_exponent(n)});
   p.bound = detail::kFlushError + 1e-11;
   p.zero_below = detail::zero_region_of_monotone(p);
   return p;
@@ -29,7 +34,7 @@ Prepared prepare_pow_float(double n) {
 
 struct PowFloatKernel {
   D8 n;
-  explicit PowFloatKernel(const Prepared& p) : n(detail::get_double(p, 0)) {}
+  explicit PowFloatKernel(const Prepared& p) : n(p.constants<PowFloatConstants>().n) {}
   F8 operator()(F8 x) const;
 };
 
@@ -72,9 +77,11 @@ inline F8 PowFloatKernel::operator()(F8 x) const {
 
 }  // namespace
 
-const Method kPowFloat{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
-                       "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)", 22.0,
-                       prepare_pow_float, detail::eval_lanes<PowFloatKernel>,
-                       detail::eval_span<PowFloatKernel>};
+extern const Method kPowFloat{{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
+                               "atanh series (A&S 1964), glibc powf reduction (Nagy 2017)",
+                               BoundKind::certified, 22.0},
+                              Family::pow_float, prepare_pow_float,
+                              detail::eval_lanes<PowFloatKernel>,
+                              detail::eval_span<PowFloatKernel>};
 
 }  // namespace specula::cosn

@@ -1,24 +1,25 @@
 // schlick: Schlick's rational replacement for the Phong power.
 //
 // Formula: x / (n - n*x + x), computed as x / fma(n, 1 - x, x).  Source: Christophe Schlick,
-// "A Fast Alternative to Phong's Specular Model", Graphics Gems IV, 1994.  Cost: one division
-// (~2 ns per eight lanes).  It reproduces the highlight's size and shape, not x^n: measured max
-// abs error 0 (n = 0, 1), 0.135 (n = 0.5), 0.090 (n = 2), 0.17 (n = 8), 0.20 (n = 128 .. 10000)
-// (specula cosn accuracy).  Valid for every x and n in [0, 10000] (n = 0 gives 1 for x > 0, like x^0).
-// Bound: ESTIMATED by dense sampling and golden-section refinement of the exact rational
-// function (detail::sampled_max_error) plus a float rounding term; not a proof.
+// "A Fast Alternative to Phong's Specular Model", Graphics Gems IV, 1994.  Cost: one fma and one
+// division.  It reproduces the highlight's size and shape, not x^n: its error is about 0.2 for
+// most n (measured: docs/data/cosn_accuracy.csv).  Valid for every x and n in [0, 10000] (n = 0
+// gives 1 for x > 0, like x^0).
+// Bound: estimated (dense sampling and golden-section refinement of the exact rational
+// function, detail::sampled_max_error) plus a proved float rounding term; not a proof.
 #include "shading/cosn/method_support.h"
 
 namespace specula::cosn {
 namespace {
 
+// No constants beyond the exponent (Prepared::n).
 double schlick_model(const Prepared& p, double x) {
   const double n = p.n;
   return x / (n - n * x + x);
 }
 
-Prepared prepare_schlick(double n) {
-  Prepared p = detail::prepared_for(kSchlick, n);
+Prepared prepare_schlick(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
   // Float evaluation: 1 - x exact for x >= 1/2 (else 1 ulp), fma and division one rounding each:
   // relative error <= 4u of a value <= 1.
   p.bound = detail::sampled_max_error(detail::clamp_exponent(n), schlick_model, p) * 1.01 +
@@ -34,7 +35,9 @@ struct SchlickKernel {
 
 }  // namespace
 
-const Method kSchlick{"schlick", "x / (n - n*x + x)", "Schlick 1994", 2.2, prepare_schlick,
-                      detail::eval_lanes<SchlickKernel>, detail::eval_span<SchlickKernel>};
+extern const Method kSchlick{{"schlick", "x / (n - n*x + x)", "Schlick 1994", BoundKind::estimated,
+                              2.2},
+                             Family::schlick, prepare_schlick, detail::eval_lanes<SchlickKernel>,
+                             detail::eval_span<SchlickKernel>};
 
 }  // namespace specula::cosn

@@ -6,11 +6,10 @@
 // Source: Wang et al., "All-Frequency Rendering of Dynamic, Spatially-Varying Reflectance",
 // SIGGRAPH Asia 2009 (SG fit of the Phong lobe); Lagarde, "Spherical Gaussian approximation for
 // Blinn-Phong, Phong and Fresnel", 2012.
-// Cost: a sub and a mul, clamp, round, 4 fma, exponent add (~3 ns per eight lanes, README).
-// Measured max abs error (specula cosn accuracy): 0.23 (n = 0.5), 0.14 (n = 1), 1.6e-2 (n = 8),
-// 4.0e-3 (n = 32), 9.8e-4 (n = 128), 2.5e-4 (n = 512), 1.3e-4 (n = 1000): about 0.13/n.
-// Bound: the model error is ESTIMATED (dense sampling + refinement, sampled_max_error) plus
-// the certified evaluation error of the exp2 kernel: an estimate, not a proof.
+// Cost: a sub and a mul, clamp, round, 4 fma, exponent add.  The error falls about as 0.13/n
+// for n >= 8 (measured: docs/data/cosn_accuracy.csv).
+// Bound: estimated: the model error by dense sampling + refinement (sampled_max_error), plus
+// the certified evaluation error of the exp2 kernel; not a proof.
 // Valid for every x and n in [0, 10000].
 #include <algorithm>
 #include <cmath>
@@ -22,7 +21,14 @@ namespace specula::cosn {
 namespace {
 namespace k = coefficients;
 
-double sg_model(const Prepared& p, double x) { return std::exp2(p.c[0] * (x - 1.0)); }
+struct SgConstants {
+  static constexpr Family kFamily = Family::sg;
+  float a;  // the lobe sharpness a(n), in 1 / (unit of x): y = 2^(a (x - 1))
+};
+
+double sg_model(const Prepared& p, double x) {
+  return std::exp2(p.constants<SgConstants>().a * (x - 1.0));
+}
 
 double fitted_a(double n) {
   if (n <= 0.0) return 0.0;
@@ -33,10 +39,10 @@ double fitted_a(double n) {
   return n * ((1.0 - w) * k::kSgRatio[i] + w * k::kSgRatio[i + 1]);
 }
 
-Prepared prepare_sg(double n) {
-  Prepared p = detail::prepared_for(kSg, n);
+Prepared prepare_sg(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
   const double nc = detail::clamp_exponent(n);
-  p.c[0] = static_cast<float>(fitted_a(nc));
+  p.set_constants(SgConstants{static_cast<float>(fitted_a(nc))});
   // t = a (x - 1): rounded a, x - 1 and the product: relative 3u, as in pow_exp2_log2_bound
   // with a zero log2 error.
   const double eval = detail::pow_exp2_log2_bound(0.0, k::kExp2P4RelError + detail::kPolySlack);
@@ -46,7 +52,7 @@ Prepared prepare_sg(double n) {
 
 struct SgKernel {
   F8 a;
-  explicit SgKernel(const Prepared& p) : a(p.c[0]) {}
+  explicit SgKernel(const Prepared& p) : a(p.constants<SgConstants>().a) {}
   F8 operator()(F8 x) const {
     return detail::apply_contract(x, detail::exp2_poly_clamped(a * (x - F8(1.0f)), k::kExp2P4));
   }
@@ -54,7 +60,9 @@ struct SgKernel {
 
 }  // namespace
 
-const Method kSg{"sg", "exp2(a(n) (x - 1)), a(n) minimax-fitted", "Wang et al. 2009 (SG lobes)",
-                 2.9, prepare_sg, detail::eval_lanes<SgKernel>, detail::eval_span<SgKernel>};
+extern const Method kSg{{"sg", "exp2(a(n) (x - 1)), a(n) minimax-fitted",
+                         "Wang et al. 2009 (SG lobes)", BoundKind::estimated, 2.9},
+                        Family::sg, prepare_sg, detail::eval_lanes<SgKernel>,
+                        detail::eval_span<SgKernel>};
 
 }  // namespace specula::cosn

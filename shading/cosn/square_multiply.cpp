@@ -7,15 +7,14 @@
 // keeps every rounding small (first-order argument below). frac(n) > 0: times
 // exp2(frac * log2 x) with the exp2-poly-precise kernel (exp2_log2.h).
 // Source: Knuth 1969 (binary powering); complement form: this project.
-// Cost: floor(log2 n) squarings + popcount(floor n) - 1 products (1 and 2 fma each): ~6 ns
-// per eight lanes at n = 8, ~10 ns at n = 1000 (README), plus ~4 ns for a fractional part.
+// Cost: floor(log2 n) squarings + popcount(floor n) - 1 products (1 and 2 fma each), plus the
+// exp2-poly-precise kernel for a fractional part.
 // Certified bound: a rounding of relative size u in an intermediate complement d_z of
 // z = x^m perturbs the result by at most u * max_z p (1 - z) z^(p-1) <= u (p = n/m >= 1), so
 // bound = u (1 + S + 3 P) (S squarings, P products; the first u is d = 1 - x) + 2^-25 (1 - d)
 // + the precise kernel's bound when frac(n) > 0 + 2^-25 (that product) + the flush, all times
-// (1 + 1e-3) for second-order terms. n = 1000: 1.6e-6. Measured max abs error 1.7e-7
-// (n = 1000) (specula cosn accuracy). Valid for every x and n in [0, 10000]; no subnormal
-// intermediates (complements are in [2^-48, 1]).
+// (1 + 1e-3) for second-order terms (measured errors: docs/data/cosn_accuracy.csv). Valid for
+// every x and n in [0, 10000]; no subnormal intermediates (complements are in [2^-48, 1]).
 #include <bit>
 #include <cmath>
 
@@ -26,13 +25,18 @@ namespace specula::cosn {
 namespace {
 namespace k = coefficients;
 
-Prepared prepare_square_multiply(double n) {
-  Prepared p = detail::prepared_for(kSquareMultiply, n);
+struct SquareMultiplyConstants {
+  static constexpr Family kFamily = Family::square_multiply;
+  unsigned integer_part;  // floor(n), the exponent of the binary powering
+  float frac;             // n - floor(n) in [0, 1), the exponent of the exp2-poly factor
+};
+
+Prepared prepare_square_multiply(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
   const double nc = detail::clamp_exponent(n);
-  p.k = static_cast<int>(std::floor(nc));
-  const double frac = nc - p.k;
-  p.c[0] = static_cast<float>(frac);
-  const unsigned bits = static_cast<unsigned>(p.k);
+  const unsigned bits = static_cast<unsigned>(std::floor(nc));
+  const double frac = nc - bits;
+  p.set_constants(SquareMultiplyConstants{bits, static_cast<float>(frac)});
   const int squarings = bits ? std::bit_width(bits) - 1 : 0;
   const int products = bits ? std::popcount(bits) - 1 : 0;
   const double u = detail::kUnitRoundoff;
@@ -46,11 +50,13 @@ Prepared prepare_square_multiply(double n) {
 }
 
 struct SquareMultiplyKernel {
-  unsigned integer_part;  // floor(n), k
-  F8 frac;                // c[0]
+  unsigned integer_part;
+  F8 frac;
   bool has_frac;
   explicit SquareMultiplyKernel(const Prepared& p)
-      : integer_part(static_cast<unsigned>(p.k)), frac(p.c[0]), has_frac(p.c[0] > 0.0f) {}
+      : SquareMultiplyKernel(p.constants<SquareMultiplyConstants>()) {}
+  explicit SquareMultiplyKernel(const SquareMultiplyConstants& c)
+      : integer_part(c.integer_part), frac(c.frac), has_frac(c.frac > 0.0f) {}
   F8 operator()(F8 x) const;
 };
 
@@ -73,10 +79,11 @@ inline F8 SquareMultiplyKernel::operator()(F8 x) const {
 
 }  // namespace
 
-const Method kSquareMultiply{"square-multiply",
-                             "x^floor(n) by squaring (complement form) * x^frac(n)",
-                             "Knuth 1969 (binary powering)", 10.5, prepare_square_multiply,
-                             detail::eval_lanes<SquareMultiplyKernel>,
-                             detail::eval_span<SquareMultiplyKernel>};
+extern const Method kSquareMultiply{{"square-multiply",
+                                     "x^floor(n) by squaring (complement form) * x^frac(n)",
+                                     "Knuth 1969 (binary powering)", BoundKind::certified, 10.5},
+                                    Family::square_multiply, prepare_square_multiply,
+                                    detail::eval_lanes<SquareMultiplyKernel>,
+                                    detail::eval_span<SquareMultiplyKernel>};
 
 }  // namespace specula::cosn

@@ -5,9 +5,9 @@
 // float; y = v_j + s_j * frac, one gather each.
 // Source: the classic lookup table with linear interpolation (e.g. Bishop & Weimer, "Fast
 // Phong Shading", SIGGRAPH 1986, tabulate the power; here per material).
-// Cost: 2 gathers + 6 ops (~10 ns per eight lanes, README), 2 KiB per prepared exponent.
-// Measured max abs error (specula cosn accuracy): 1.6e-2 (n = 0.5, the sqrt-like start), 0
-// (n = 1), 8.3e-5 (n = 8), 4.8e-4 (n = 128), 5.4e-4 (n = 1000); the bound is 5.6e-4 up to n = 10000.
+// Cost: 2 gathers + 6 ops, 2 KiB per prepared exponent (one heap block, shared by copies).
+// The error is about 5e-4 for n >= 128 and large for n < 1 (measured:
+// docs/data/cosn_accuracy.csv).
 // Certified bound: on each interval the chord error of the convex/concave x^n is maximal where
 // f'(x) = chord slope (computed exactly in prepare), plus float rounding of the entries (2^-25),
 // of the index arithmetic (3u relative of t, times the slope: 3u n (1 - x0)), of the fma
@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "shading/cosn/method_support.h"
@@ -24,8 +25,15 @@ namespace {
 
 constexpr int kIntervals = 256;
 
-Prepared prepare_table(double n) {
-  Prepared p = detail::prepared_for(kTable, n);
+struct TableConstants {
+  static constexpr Family kFamily = Family::table;
+  const float* values;  // kIntervals + 1 entries v_j, then kIntervals + 1 slopes (Prepared::storage)
+  float x0;             // the grid's start
+  float inv_h;          // 1 / interval width, in intervals per unit of x
+};
+
+Prepared prepare_table(const Method& self, double n) {
+  Prepared p = detail::prepared_for(self, n);
   const double nc = detail::clamp_exponent(n);
   // The grid is defined by the float constants eval uses, so that only the index arithmetic
   // rounds: x_j = x0 + j * h with x0 and 1/h as floats.
@@ -49,10 +57,8 @@ Prepared prepare_table(double n) {
   }
   (*table)[kIntervals] = static_cast<float>(v[kIntervals]);
   (*table)[2 * kIntervals + 1] = 0.0f;
-  p.table = table;
-  p.k = kIntervals;
-  p.c[0] = x0;
-  p.c[1] = inv_h;
+  p.set_constants(TableConstants{table->data(), x0, inv_h});
+  p.storage = std::move(table);
   const double u = detail::kUnitRoundoff;
   p.bound = (chord + 2 * 0x1p-25 + 3 * u * nc * (1.0 - x0) + 2 * u) * (1.0 + 1e-6) +
             detail::kFlushError;
@@ -60,10 +66,10 @@ Prepared prepare_table(double n) {
 }
 
 struct TableKernel {
-  const float* values;  // kIntervals + 1 entries, then kIntervals + 1 slopes
-  F8 x0, inv_h;         // c[0], c[1]
-  explicit TableKernel(const Prepared& p)
-      : values(p.table->data()), x0(p.c[0]), inv_h(p.c[1]) {}
+  const float* values;
+  F8 x0, inv_h;
+  explicit TableKernel(const Prepared& p) : TableKernel(p.constants<TableConstants>()) {}
+  explicit TableKernel(const TableConstants& c) : values(c.values), x0(c.x0), inv_h(c.inv_h) {}
   F8 operator()(F8 x) const {
     const float* slopes = values + kIntervals + 1;
     // t in [0, kIntervals] (NaN -> 0 via max's second operand), j = floor(t) in [0, kIntervals].
@@ -77,8 +83,10 @@ struct TableKernel {
 
 }  // namespace
 
-const Method kTable{"table", "lerp in a 256-interval table of x^n on [2^(-25/n), 1]",
-                    "lookup table with lerp (Bishop & Weimer 1986)", 9.6, prepare_table,
-                    detail::eval_lanes<TableKernel>, detail::eval_span<TableKernel>};
+extern const Method kTable{{"table", "lerp in a 256-interval table of x^n on [2^(-25/n), 1]",
+                            "lookup table with lerp (Bishop & Weimer 1986)", BoundKind::certified,
+                            9.6},
+                           Family::table, prepare_table, detail::eval_lanes<TableKernel>,
+                           detail::eval_span<TableKernel>};
 
 }  // namespace specula::cosn
