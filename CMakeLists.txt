@@ -46,10 +46,10 @@ find_package(TinyGLTF REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 # ---- the library --------------------------------------------------------------------------------
-# One concept per file: every .cpp under shading/, scene/, raster/ belongs to the library.
+# One concept per file: every .cpp under shading/, scene/, raster/, renderer/ belongs to the library.
 file(GLOB_RECURSE SPECULA_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/shading/*.cpp ${PROJECT_SOURCE_DIR}/scene/*.cpp
-     ${PROJECT_SOURCE_DIR}/raster/*.cpp)
+     ${PROJECT_SOURCE_DIR}/raster/*.cpp ${PROJECT_SOURCE_DIR}/renderer/*.cpp)
 add_library(specula STATIC ${SPECULA_SOURCES})
 add_library(specula::specula ALIAS specula)
 target_include_directories(specula

@@ -30,9 +30,6 @@ void require_writable_dir(const std::filesystem::path& dir);
 // printf-style formatting into a std::string.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
-// The x of the accuracy table: 2^20 + 1 uniform points in [0, 1], then every float in [0.99, 1).
-std::vector<float> accuracy_inputs();
-
 void run_accuracy(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
                   const std::string& csv);
 void run_stability(const std::vector<const cosn::Method*>& methods, const std::string& csv,

@@ -1,5 +1,5 @@
-// `specula cosn accuracy|bench|stability`: the cos^n method library measured against exact pow
-// (issue 2). This file registers the subcommands and holds their shared option handling.
+// `specula cosn accuracy|bench|stability`: the cos^n method library measured against exact pow.
+// This file registers the subcommands and holds their shared option handling.
 #include <unistd.h>
 
 #include <cerrno>
@@ -129,7 +129,7 @@ void setup_cosn(CLI::App& app) {
   static Options accuracy, bench, stability;
 
   CLI::App* acc = cosn->add_subcommand(
-      "accuracy", "Max/mean abs error and certified bound of each method per n, against double "
+      "accuracy", "Max/mean abs error and bound (certified or estimated) of each method per n, against double "
                   "std::pow (2^20+1 uniform x in [0,1] plus every float in [0.99, 1])");
   static CLI::Option* acc_n = nullptr;
   static CLI::Option* bench_n = nullptr;

@@ -34,6 +34,7 @@
 #include "apps/progress_bar.h"
 #include "apps/python_script.h"
 #include "apps/staging_folder.h"
+#include "shading/cosn/accuracy_grid.h"
 
 namespace specula::cli {
 namespace {
@@ -104,7 +105,7 @@ std::string csv_field(std::string_view s) {
 // mode). x = 0 is left out: powf(0, 0) = 1, where the cosn rule says 0 by definition, not error.
 std::string pow_peers_accuracy(const std::vector<double>& ns) {
   ScopedFlushDenormals ieee(false);
-  std::vector<float> xs = cosn_cli::accuracy_inputs();
+  std::vector<float> xs = cosn::accuracy_grid();
   xs.erase(std::remove(xs.begin(), xs.end(), 0.0f), xs.end());
   const std::size_t count = xs.size();
   while (xs.size() % 8) xs.push_back(1.0f);  // padding, not counted
@@ -131,9 +132,10 @@ std::string pow_peers_accuracy(const std::vector<double>& ns) {
 }
 
 std::string methods_csv(const std::vector<const cosn::Method*>& methods) {
-  std::string csv = "method,formula,source\n";
+  std::string csv = "method,formula,source,bound_kind\n";
   for (const cosn::Method* m : methods)
-    csv += std::string(m->name) + "," + csv_field(m->formula) + "," + csv_field(m->source) + "\n";
+    csv += std::string(m->name) + "," + csv_field(m->formula) + "," + csv_field(m->source) + "," +
+           std::string(cosn::to_string(m->bound_kind)) + "\n";
   return csv;
 }
 

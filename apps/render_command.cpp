@@ -15,6 +15,7 @@
 #include "raster/pipeline.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_summary.h"
+#include "shading/cosn/cosn.h"
 
 namespace specula::cli {
 namespace {
@@ -62,8 +63,11 @@ RenderOptions to_options(const RenderArgs& a) {
 
 void print_choices(const std::vector<MaterialChoice>& choices) {
   for (const MaterialChoice& c : choices) {
-    std::printf("  material '%s': cosn %s, n = %g, bound %.3g (<= %.3g levels)",
-                c.material.c_str(), c.method.c_str(), c.n, c.bound, c.bound_levels);
+    const cosn::Method* method = cosn::find_method(c.method);
+    const std::string_view kind = method ? cosn::to_string(method->bound_kind) : "unknown";
+    std::printf("  material '%s': cosn %s, n = %g, bound %.3g %.*s (<= %.3g levels)",
+                c.material.c_str(), c.method.c_str(), c.n, c.bound, static_cast<int>(kind.size()),
+                kind.data(), c.bound_levels);
     if (c.skip_below > 0) std::printf(", highlight skipped at x <= %.3g", c.skip_below);
     std::printf("\n");
   }

@@ -265,10 +265,10 @@ def method_text(d, m, on_front, pareto_ns, stab):
     acc = d.accuracy[(m, worst_n)]
     out.append("Largest measured error %s at n = %s (x = %.6g); smallest %s." %
                (fmt_e(errs[worst_n]), fmt_n(worst_n), float(acc["x_at_max"]), fmt_e(min(errs.values()))))
-    bounds = {n: float(d.accuracy[(m, n)]["certified_bound"]) for n in d.ns}
+    bounds = {n: float(d.accuracy[(m, n)]["bound"]) for n in d.ns}
     exceeded = [n for n in d.ns if errs[n] > bounds[n]]
-    out.append("prepare(n) bound: %s..%s over the measured n%s." %
-               (fmt_e(min(bounds.values())), fmt_e(max(bounds.values())),
+    out.append("prepare(n) bound (%s): %s..%s over the measured n%s." %
+               (acc["bound_kind"], fmt_e(min(bounds.values())), fmt_e(max(bounds.values())),
                 "; <b>the measured error exceeds it at %s</b>" % ranges(d.ns, set(exceeded)) if exceeded
                 else ", never below the measured error"))
     if stab["cells"]:

@@ -81,16 +81,16 @@ inline void add_specular(const ShadingMaterial& m, LitLights& lit, F8 specular[3
   lit.count = 0;
 }
 
-// Exact sqrt and division are the dearest operations here (on the reference VM about 2 ns per
-// eight lanes each, on one shared unit, with long latencies), and the chain from the sample to
-// the cos^n input sets the latency of a batch, so both are kept short:
+// Exact sqrt and division are the dearest operations here (one shared unit, long latencies), and
+// the chain from the sample to the cos^n input sets the latency of a batch, so both are kept
+// short:
 //  - Phong: N and V normalised per pixel (two sqrt, one division for both reciprocals); per
 //    point or spot light d = sqrt(d^2) and 1/d (L only enters dot products, scaled by 1/d).
 //  - Blinn: N and V stay unnormalised (N', V'). Per light, with dH = L·|V'| + V'·d (the half
 //    vector times d·|V'|, no division on its way), the cos^n input is
 //        (N·H)^2 = (N'·dH)^2 / (|N'|^2 |dH|^2)
 //    and the material's method is prepared for n/2 (cosn_exponent): (x^2)^(n/2) = x^n, and the
-//    method's certified bound for n/2 over inputs in [0, 1] is the bound of this S. No sqrt for
+//    method's bound for n/2 over inputs in [0, 1] is the bound of this S. No sqrt for
 //    |H|; N·L = N'·L / (|N'| d) with one division. |N'|^2 |dH|^2 is about 4 |N'|^2 d^2 |V'|^2:
 //    in float range while 1e-19 < |N'|·d·|V'| < 1e19 (e.g. unit normals and d, |V'| between
 //    1e-19 and 3e9 m; below, the product flushes to 0 under FTZ); outside it that light's

@@ -45,7 +45,7 @@ ShadingModel effective_model(const Material& m, const MaterialOverrides& o);
 
 // The exponent the shader's cos^n method is prepared for, given the model's exponent n: Phong
 // evaluates cosn(R·V, n); Blinn evaluates cosn((N·H)^2, n/2) = (N·H)^n, which spares the square
-// root of |H| per light (shading/phong_blinn.h). A method's certified bound for this exponent,
+// root of |H| per light (shading/phong_blinn.h). A method's bound (of its kind) for this exponent,
 // over inputs in [0, 1], is the bound of the specular term S.
 double cosn_exponent(ShadingModel model, double n);
 

@@ -19,3 +19,15 @@ foreach(src ${SPECULA_TESTS})
   target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The committed cos^n accuracy table (`specula cosn accuracy --csv`), checked by
+# test_cosn_accuracy; the README's table must be what scripts/cosn_tables.py writes from it.
+set(SPECULA_COSN_ACCURACY_CSV ${PROJECT_SOURCE_DIR}/docs/data/cosn_accuracy.csv)
+target_compile_definitions(test_cosn_accuracy PRIVATE
+  SPECULA_COSN_ACCURACY_CSV="${SPECULA_COSN_ACCURACY_CSV}")
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME CosnTables.ReadmeTableIsGeneratedFromTheCommittedCsv
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cosn_tables.py --check
+                   --csv ${SPECULA_COSN_ACCURACY_CSV} --readme ${PROJECT_SOURCE_DIR}/README.md)
+endif()

@@ -1,12 +1,20 @@
-// Accuracy of every cos^n method against the double reference: the documented max abs error
-// (the table in README "cos^n methods" and each method's header) is the assertion, so an
-// accuracy regression fails. Also the issue-2 targets that are accuracy properties.
+// Accuracy of every cos^n method against the double reference, checked against the committed
+// table docs/data/cosn_accuracy.csv (`specula cosn accuracy --csv`, the one source of the
+// measured figures; the README's table is generated from it by scripts/cosn_tables.py): each
+// measured max abs error reproduces on the same grid, and each method's bound is at least its
+// measured error. A change that moves any figure fails here until the table is regenerated.
+// Also the accuracy targets of the fast methods.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "shading/cosn/accuracy_grid.h"
 #include "shading/cosn/cosn.h"
 #include "tests/cosn_grid.h"
 
@@ -16,50 +24,71 @@ namespace {
 using test::cosn_grid;
 using test::cosn_max_error;
 
-const std::vector<float>& grid() {
-  static const std::vector<float> xs = cosn_grid(1 << 15, 1.0f / 256);
-  return xs;
+// A measured figure may move by this much, relative, before the committed table is stale: room
+// for another libm's std::pow in the reference and the table's 7 printed digits, far below any
+// change of a method.
+constexpr double kRelativeSlack = 1e-3;
+
+struct CommittedRow {
+  std::string method, bound_kind;
+  double n = 0, max_abs_error = 0, bound = 0;
+};
+
+std::vector<CommittedRow> committed_table() {
+  std::ifstream in(SPECULA_COSN_ACCURACY_CSV);
+  EXPECT_TRUE(in) << "cannot read " << SPECULA_COSN_ACCURACY_CSV;
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  std::vector<CommittedRow> rows;
+  for (std::string row; std::getline(in, row);) {
+    std::map<std::string, std::string> field;
+    std::stringstream ss(row);
+    for (const std::string& name : header) std::getline(ss, field[name], ',');
+    rows.push_back({field["method"], field["bound_kind"], std::stod(field["n"]),
+                    std::stod(field["max_abs_error"]), std::stod(field["bound"])});
+  }
+  return rows;
 }
 
-// Documented max abs error per method at n = 0.5, 1, 2, 5, 8, 32, 128, 512, 1000 (measured by
-// `specula cosn accuracy` on the full grid, rounded up in the second digit).
-constexpr double kN[] = {0.5, 1, 2, 5, 8, 32, 128, 512, 1000};
-const std::map<std::string, std::vector<double>>& documented() {
-  static const std::map<std::string, std::vector<double>> table = {
-      {"exact", {6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8}},
-      {"pow-float", {6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8, 6.0e-8}},
-      {"square-multiply", {1.6e-7, 6.0e-8, 6.0e-8, 1.4e-7, 9.0e-8, 1.1e-7, 1.4e-7, 1.5e-7, 1.8e-7}},
-      {"exp2-poly-precise", {1.4e-7, 1.2e-7, 1.7e-7, 1.7e-7, 1.6e-7, 1.3e-7, 1.5e-7, 1.4e-7, 1.5e-7}},
-      {"exp2-poly-mid", {7.2e-5, 7.3e-5, 7.6e-5, 8.3e-5, 8.5e-5, 8.2e-5, 8.1e-5, 8.0e-5, 8.0e-5}},
-      {"exp2-poly-fast", {4.3e-4, 5.6e-4, 8.9e-4, 9.0e-4, 9.8e-4, 6.4e-4, 4.8e-4, 4.3e-4, 4.2e-4}},
-      {"limit-corrected", {3.8e-1, 6.0e-8, 6.0e-8, 4.2e-3, 9.0e-8, 1.1e-7, 1.4e-7, 1.5e-7, 1.5e-7}},
-      {"limit", {5.0e-1, 6.0e-8, 6.0e-8, 1.6e-2, 9.0e-8, 1.1e-7, 1.4e-7, 1.5e-7, 6.5e-6}},
-      {"limit-k8", {6.1e-1, 3.7e-1, 1.7e-1, 5.7e-2, 3.5e-2, 7.5e-3, 1.1e-3, 5.3e-4, 7.9e-4}},
-      {"limit-k4", {6.1e-1, 3.6e-1, 1.5e-1, 4.1e-2, 1.9e-2, 8.8e-3, 1.6e-2, 1.7e-2, 1.8e-2}},
-      {"sg", {2.3e-1, 1.5e-1, 7.0e-2, 2.7e-2, 1.7e-2, 4.0e-3, 9.9e-4, 2.5e-4, 1.3e-4}},
-      {"table", {1.6e-2, 6.0e-8, 4.0e-6, 3.6e-5, 8.4e-5, 3.3e-4, 4.9e-4, 5.4e-4, 5.5e-4}},
-      {"schlick", {1.4e-1, 6.0e-8, 9.1e-2, 1.6e-1, 1.8e-1, 2.0e-1, 2.1e-1, 2.1e-1, 2.1e-1}},
-  };
-  return table;
-}
-
-TEST(CosnAccuracy, EveryMethodHasADocumentedErrorRow) {
+TEST(CosnAccuracy, CommittedTableHasARowForEveryMethodAndTabulatedExponent) {
+  const auto rows = committed_table();
+  std::map<std::string, int> per_method;
+  for (const auto& r : rows) {
+    EXPECT_NE(find_method(r.method), nullptr) << "the table names an unknown method " << r.method;
+    ++per_method[r.method];
+  }
   for (const Method* m : all_methods())
-    EXPECT_TRUE(documented().count(std::string(m->name))) << m->name;
+    EXPECT_GE(per_method[std::string(m->name)], 9) << m->name << " is missing from the table";
 }
 
-TEST(CosnAccuracy, MaxErrorWithinDocumentedFigure) {
-  for (const Method* m : all_methods()) {
-    const auto row = documented().find(std::string(m->name));
-    ASSERT_NE(row, documented().end()) << m->name;
-    for (std::size_t i = 0; i < std::size(kN); ++i) {
-      const auto e = cosn_max_error(prepare(*m, kN[i]), kN[i], grid());
-      EXPECT_LE(e.max, row->second[i]) << m->name << " n=" << kN[i] << " at x=" << e.at;
-    }
+TEST(CosnAccuracy, MeasuredMaxErrorReproducesTheCommittedTable) {
+  ScopedFlushDenormals ieee(false);  // the table is measured in IEEE mode
+  std::vector<float> xs = accuracy_grid();
+  while (xs.size() % 8) xs.push_back(1.0f);  // padding: eval(1) = 1 = reference(1), no error
+  for (const auto& r : committed_table()) {
+    const Method* m = find_method(r.method);
+    ASSERT_NE(m, nullptr) << r.method;
+    const double measured = cosn_max_error(prepare(*m, r.n), r.n, xs).max;
+    EXPECT_NEAR(measured, r.max_abs_error, kRelativeSlack * r.max_abs_error + 1e-12)
+        << r.method << " n = " << r.n
+        << ": regenerate docs/data/cosn_accuracy.csv and the README (scripts/cosn_tables.py)";
   }
 }
 
-// Issue 2: square-and-multiply max abs error <= 2e-5 for integer n <= 1000.
+TEST(CosnAccuracy, BoundIsAtLeastTheMeasuredErrorAndOfTheMethodsKind) {
+  for (const auto& r : committed_table()) {
+    const Method* m = find_method(r.method);
+    ASSERT_NE(m, nullptr) << r.method;
+    const Prepared p = prepare(*m, r.n);
+    EXPECT_GE(p.bound, r.max_abs_error) << r.method << " n = " << r.n;
+    EXPECT_NEAR(p.bound, r.bound, kRelativeSlack * r.bound) << r.method << " n = " << r.n;
+    EXPECT_EQ(r.bound_kind, to_string(m->bound_kind)) << r.method;
+  }
+}
+
+// square-multiply: max abs error <= 2e-5 for integer n <= 1000 (random n too).
 TEST(CosnAccuracy, SquareMultiplyWithin2e5ForIntegerExponents) {
   const Method& m = *find_method("square-multiply");
   const auto xs = cosn_grid(1 << 12, 1.0f / 64);
@@ -69,7 +98,7 @@ TEST(CosnAccuracy, SquareMultiplyWithin2e5ForIntegerExponents) {
   for (int n : ns) {
     const auto e = cosn_max_error(prepare(m, n), n, xs);
     EXPECT_LE(e.max, 2e-5) << "n=" << n << " at x=" << e.at;
-    EXPECT_LE(prepare(m, n).bound, 2e-5) << "certified bound, n=" << n;
+    EXPECT_LE(prepare(m, n).bound, 2e-5) << "bound, n=" << n;
   }
 }
 

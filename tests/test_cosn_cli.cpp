@@ -65,7 +65,10 @@ TEST_F(CosnCli, AccuracyWritesCsvWithOneRowPerMethodAndExponent) {
   std::string line;
   int rows = 0;
   std::getline(in, line);
-  EXPECT_EQ(line, "method,n,max_abs_error,mean_abs_error,x_at_max,certified_bound");
+  EXPECT_EQ(line, "method,n,max_abs_error,mean_abs_error,x_at_max,bound,bound_kind");
+  std::getline(in, line);
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "certified") << line;  // exact, n = 1
+  rows = 1;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 4);
   // Only the CSV: no temporary left behind.

@@ -134,8 +134,8 @@ TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
   const auto accuracy = read_csv(out / "accuracy.csv");
   ASSERT_EQ(accuracy.size(), 2u * 2u);  // methods x n
   for (const auto& row : accuracy) {
-    EXPECT_TRUE(row.count("max_abs_error") && row.count("certified_bound"));
-    EXPECT_LE(std::stod(row.at("max_abs_error")), std::stod(row.at("certified_bound"))) << row.at("method");
+    EXPECT_TRUE(row.count("max_abs_error") && row.count("bound") && row.count("bound_kind"));
+    EXPECT_LE(std::stod(row.at("max_abs_error")), std::stod(row.at("bound"))) << row.at("method");
   }
   const auto bench = read_csv(out / "bench.csv");
   EXPECT_EQ(bench.size(), 2u * 2u * 2u * 2u);  // methods x n x (lobe, uniform) x (IEEE, FTZ)

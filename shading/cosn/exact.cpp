@@ -1,7 +1,7 @@
 // exact: x^n by double-precision std::pow, one lane at a time; the reference inside the lanes.
 //
 // Formula: (float) std::pow((double) x, n), n kept in double.  Source: the C library (glibc pow,
-// correctly rounded in practice).  Cost: eight scalar pow calls (~100-140 ns per eight lanes).
+// correctly rounded in practice).  Cost: eight scalar pow calls.
 // Error over x in [0, 1], every n: only the final rounding to float (<= 2^-25) and the flush of
 // results below 2^-24 (measured: docs/data/cosn_accuracy.csv, README "cos^n methods").
 // Bound: 2^-24 (the flush), certified.  Valid for every x and n in [0, 10000].

@@ -2,8 +2,8 @@
 //
 // Formula: x / (n - n*x + x), computed as x / fma(n, 1 - x, x).  Source: Christophe Schlick,
 // "A Fast Alternative to Phong's Specular Model", Graphics Gems IV, 1994.  Cost: one fma and one
-// division.  It reproduces the highlight's size and shape, not x^n: its error is about 0.2 for
-// most n (measured: docs/data/cosn_accuracy.csv).  Valid for every x and n in [0, 10000] (n = 0
+// division.  It reproduces the highlight's size and shape, not x^n: its error does not fall
+// with n (measured: docs/data/cosn_accuracy.csv).  Valid for every x and n in [0, 10000] (n = 0
 // gives 1 for x > 0, like x^0).
 // Bound: estimated (dense sampling and golden-section refinement of the exact rational
 // function, detail::sampled_max_error) plus a proved float rounding term; not a proof.

@@ -6,8 +6,8 @@
 // Source: Wang et al., "All-Frequency Rendering of Dynamic, Spatially-Varying Reflectance",
 // SIGGRAPH Asia 2009 (SG fit of the Phong lobe); Lagarde, "Spherical Gaussian approximation for
 // Blinn-Phong, Phong and Fresnel", 2012.
-// Cost: a sub and a mul, clamp, round, 4 fma, exponent add.  The error falls about as 0.13/n
-// for n >= 8 (measured: docs/data/cosn_accuracy.csv).
+// Cost: a sub and a mul, clamp, round, 4 fma, exponent add.  The error falls roughly as 1/n
+// (the lobe's shape, not the fit, limits it; measured: docs/data/cosn_accuracy.csv).
 // Bound: estimated: the model error by dense sampling + refinement (sampled_max_error), plus
 // the certified evaluation error of the exp2 kernel; not a proof.
 // Valid for every x and n in [0, 10000].

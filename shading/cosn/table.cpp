@@ -6,8 +6,8 @@
 // Source: the classic lookup table with linear interpolation (e.g. Bishop & Weimer, "Fast
 // Phong Shading", SIGGRAPH 1986, tabulate the power; here per material).
 // Cost: 2 gathers + 6 ops, 2 KiB per prepared exponent (one heap block, shared by copies).
-// The error is about 5e-4 for n >= 128 and large for n < 1 (measured:
-// docs/data/cosn_accuracy.csv).
+// The error grows with n (the chord error of a sharper lobe) and is large for n < 1, where
+// x^n has an infinite slope at 0 (measured: docs/data/cosn_accuracy.csv).
 // Certified bound: on each interval the chord error of the convex/concave x^n is maximal where
 // f'(x) = chord slope (computed exactly in prepare), plus float rounding of the entries (2^-25),
 // of the index arithmetic (3u relative of t, times the slope: 3u n (1 - x0)), of the fma
