@@ -31,3 +31,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cosn_tables.py --check
                    --csv ${SPECULA_COSN_ACCURACY_CSV} --readme ${PROJECT_SOURCE_DIR}/README.md)
 endif()
+
+# The public cos^n test compiled once more with only include/ (and GoogleTest) on the include
+# path: <specula/cosn.h> builds without any internal header.
+add_library(public_cosn_header_alone OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_public_cosn.cpp)
+target_include_directories(public_cosn_header_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(public_cosn_header_alone PRIVATE GTest::gtest)
+target_compile_options(public_cosn_header_alone PRIVATE -Wall -Wextra)
