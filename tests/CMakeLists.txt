@@ -34,3 +34,22 @@ add_test(NAME CommentsStateContracts
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py)
 add_test(NAME CommentsCheckerSelfTest
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
+
+# The committed cos^n accuracy table (`specula cosn accuracy --csv`), checked by
+# test_cosn_accuracy; the README's table must be what scripts/cosn_tables.py writes from it.
+set(SPECULA_COSN_ACCURACY_CSV ${PROJECT_SOURCE_DIR}/docs/data/cosn_accuracy.csv)
+target_compile_definitions(test_cosn_accuracy PRIVATE
+  SPECULA_COSN_ACCURACY_CSV="${SPECULA_COSN_ACCURACY_CSV}")
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME CosnTables.ReadmeTableIsGeneratedFromTheCommittedCsv
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cosn_tables.py --check
+                   --csv ${SPECULA_COSN_ACCURACY_CSV} --readme ${PROJECT_SOURCE_DIR}/README.md)
+endif()
+
+# The public cos^n test compiled once more with only include/ (and GoogleTest) on the include
+# path: <specula/cosn.h> builds without any internal header.
+add_library(public_cosn_header_alone OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_public_cosn.cpp)
+target_include_directories(public_cosn_header_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(public_cosn_header_alone PRIVATE GTest::gtest)
+target_compile_options(public_cosn_header_alone PRIVATE -Wall -Wextra)
