@@ -139,6 +139,7 @@ void CosnChooser::choose(const Scene& scene, const FrameOptions& options,
     choice.method.assign(pick->method->name);
     choice.n = n;
     choice.bound = bound;
+    choice.bound_certified = pick->bound_kind() == cosn::BoundKind::certified;
     choice.bound_levels = bound * scale_[m] * kLevelsPerLinearUnit;
     choice.skip_below = skip_below;
   }

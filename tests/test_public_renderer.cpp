@@ -115,25 +115,48 @@ TEST(PublicRenderer, StripsOfAnImageEqualTheWholeRender) {
                              777 * 4)) << "window row " << y;
 }
 
-TEST(PublicRenderer, NoHeapAllocationAfterTheFirstFrame) {
+// Two views of one scene topology, each drawn once: drawing either again, with other light and
+// material values, allocates nothing (the frame's memory grew to the larger view's needs).
+TEST(PublicRenderer, NoHeapAllocationOnceTheFrameMemoryHasGrown) {
   Scene scene = default_scene();
   Renderer renderer(RendererOptions{2, {}});
   std::vector<uint8_t> pixels(640 * 360 * 4);
   const ImageView view{pixels.data(), 640, 360, 640 * 4, PixelFormat::rgba8_srgb};
   RenderOptions o;
   FrameReport report;
+  const auto move_things = [&](float d) {
+    scene.cameras[0].world[3] += glm::vec4(d, 0.0f, 0.0f, 0.0f);
+    scene.instances[1].world[3] += glm::vec4(0.0f, d, 0.0f, 0.0f);
+  };
   ASSERT_TRUE(renderer.render(scene, o, view, &report).ok());
-  // The values may change between frames; the topology does not.
-  scene.cameras[0].world[3] += glm::vec4(0.1f, 0.0f, 0.0f, 0.0f);
+  move_things(0.1f);
+  ASSERT_TRUE(renderer.render(scene, o, view, &report).ok());
+  move_things(-0.1f);
   scene.lights[0].intensity *= 1.5f;
   scene.materials[2].kd *= 0.5f;
-  scene.instances[1].world[3] += glm::vec4(0.0f, 0.05f, 0.0f, 0.0f);
   g_allocations = 0;
   g_counting = true;
-  const Status s = renderer.render(scene, o, view, &report);
+  Status s = renderer.render(scene, o, view, &report);
+  move_things(0.1f);
+  if (s.ok()) s = renderer.render(scene, o, view, &report);
   g_counting = false;
   ASSERT_TRUE(s.ok()) << s.error();
   EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(report.materials.size(), scene.materials.size());
+  EXPECT_GT(report.samples_shaded, 0u);
+}
+
+TEST(PublicRenderer, TwoRenderersOnTwoThreadsShareOneScene) {
+  const Scene scene = default_scene();
+  Renderer first(RendererOptions{1, {}}), second(RendererOptions{2, {}});
+  const std::vector<uint8_t> expected = render_public(first, scene, {}, 320, 180);
+  std::vector<uint8_t> a, b;
+  std::thread ta([&] { for (int i = 0; i < 3; ++i) a = render_public(first, scene, {}, 320, 180); });
+  std::thread tb([&] { for (int i = 0; i < 3; ++i) b = render_public(second, scene, {}, 320, 180); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, expected);
+  EXPECT_EQ(b, expected);
 }
 
 TEST(PublicRenderer, BadArgumentsAreErrorValuesAndTheViewIsUntouched) {

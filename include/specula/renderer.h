@@ -8,11 +8,13 @@
 //   if (!s) std::fprintf(stderr, "%s\n", s.error().c_str());
 //
 // A Renderer is made once and reused frame after frame: it owns its worker threads (started in
-// the constructor, none per frame) and its frame memory. After the first frame at a given size
-// and scene topology (the counts of meshes, vertices, triangles, instances, materials, lights),
-// render() allocates no heap memory: cameras, transforms, lights and materials may change their
-// values between frames. Images are deterministic: the same scene, options, library build and
-// CPU give the same bytes for any thread count.
+// the constructor, none per frame) and its frame memory, which only grows. At a given size and
+// scene topology (the counts of meshes, vertices, triangles, instances, materials, lights),
+// render() allocates no heap memory once its memory has grown to the frame's needs: a frame
+// that puts no more triangles into more screen tiles, and clips no more triangles at the near
+// plane, than an earlier frame allocates nothing. Cameras, transforms, lights and materials may
+// change their values between frames. Images are deterministic: the same scene, options,
+// library build and CPU give the same bytes for any thread count.
 //
 // Threads: two Renderers may render at once on different threads, and may share one Scene (a
 // render only reads it). One Renderer renders one frame at a time: a render() that starts while

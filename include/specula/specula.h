@@ -8,6 +8,7 @@
 //   specula/version.h   version macros and version()
 #pragma once
 
+#include "specula/cosn.h"
 #include "specula/image.h"
 #include "specula/renderer.h"
 #include "specula/result.h"
