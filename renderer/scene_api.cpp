@@ -25,6 +25,27 @@ Result<LoadedScene> load_gltf(const std::filesystem::path& file, const GltfLoadO
   }
 }
 
+Result<LoadedScene> load_gltf(std::span<const std::byte> bytes, std::string_view name,
+                              const std::filesystem::path& base_folder,
+                              const GltfLoadOptions& options) {
+  const std::filesystem::path file(name);
+  try {
+    LoadedScene loaded;
+    GltfImportOptions import_options;
+    import_options.scene = options.scene;
+    const std::span<const unsigned char> data(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                              bytes.size());
+    loaded.scene = import_gltf(data, file, base_folder, import_options, loaded.warnings);
+    return loaded;
+  } catch (const SceneLoadError& e) {
+    return Error{e.what()};
+  } catch (const std::bad_alloc&) {
+    return Error{file.string() + ": out of memory"};
+  } catch (const std::exception& e) {
+    return Error{file.string() + ": " + e.what()};
+  }
+}
+
 Result<Scene> builtin_scene(std::string_view name) {
   try {
     return make_builtin_scene(name);

@@ -58,7 +58,7 @@ std::string describe_tinygltf_error(const std::string& err) {
 
 // Checks the GLB header and chunk headers in `bytes` (which start with kGlbMagic); returns the
 // total length the header declares (at most bytes.size()).
-uint32_t checked_glb_length(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+uint32_t checked_glb_length(const std::filesystem::path& file, std::span<const unsigned char> bytes) {
   const size_t size = bytes.size();
   if (size < 20)
     throw SceneLoadError(file, "GLB file too short for its header (" + std::to_string(size) + " bytes)");
@@ -100,14 +100,20 @@ tinygltf::Model read_gltf_file(const std::filesystem::path& file, std::vector<st
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw SceneLoadError(file, "cannot read the file");
   if (bytes.empty()) throw SceneLoadError(file, "the file is empty");
+  return parse_gltf_bytes(file, bytes, file.parent_path(), warnings);
+}
+
+tinygltf::Model parse_gltf_bytes(const std::filesystem::path& file, std::span<const unsigned char> bytes,
+                                 const std::filesystem::path& base_folder,
+                                 std::vector<std::string>& warnings) {
+  if (bytes.empty()) throw SceneLoadError(file, "the file is empty");
   if (bytes.size() >= std::numeric_limits<unsigned int>::max())
     throw SceneLoadError(file, "the file is larger than 4 GiB");
-
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image_decoding, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  const std::string base_dir = file.parent_path().string();
+  const std::string base_dir = base_folder.string();
   bool ok = false;
   if (bytes.size() >= 4 && read_u32_le(bytes.data()) == kGlbMagic) {
     const uint32_t length = checked_glb_length(file, bytes);

@@ -12,6 +12,7 @@
 #include "scene/gltf_import_context.h"
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,11 @@ namespace specula::gltf {
 
 // The parsed model of `file`; tinygltf's warnings are appended to `warnings`, one per line.
 tinygltf::Model read_gltf_file(const std::filesystem::path& file, std::vector<std::string>& warnings);
+
+// The same from the file's bytes in memory: `file` names it in messages, external buffers are
+// resolved against `base_folder`.
+tinygltf::Model parse_gltf_bytes(const std::filesystem::path& file, std::span<const unsigned char> bytes,
+                                 const std::filesystem::path& base_folder,
+                                 std::vector<std::string>& warnings);
 
 }  // namespace specula::gltf

@@ -108,4 +108,11 @@ Scene import_gltf(const std::filesystem::path& file, const GltfImportOptions& op
   return import_model(GltfSource{file, model}, options, warnings);
 }
 
+Scene import_gltf(std::span<const unsigned char> bytes, const std::filesystem::path& name,
+                  const std::filesystem::path& base_folder, const GltfImportOptions& options,
+                  std::vector<std::string>& warnings) {
+  const tinygltf::Model model = gltf::parse_gltf_bytes(name, bytes, base_folder, warnings);
+  return import_model(GltfSource{name, model}, options, warnings);
+}
+
 }  // namespace specula

@@ -52,6 +52,7 @@
 #include "scene/scene_load_error.h"
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,12 @@ struct GltfImportOptions {
 // primitives, BLEND drawn opaque, textures not applied, the default light rig, ...).
 // Throws SceneLoadError. Thread-safe: touches no global state.
 Scene import_gltf(const std::filesystem::path& file, const GltfImportOptions& options,
+                  std::vector<std::string>& warnings);
+
+// The same from a file's bytes in memory (.gltf JSON or a whole .glb): `name` stands for the file
+// in messages, external buffers are resolved against `base_folder`.
+Scene import_gltf(std::span<const unsigned char> bytes, const std::filesystem::path& name,
+                  const std::filesystem::path& base_folder, const GltfImportOptions& options,
                   std::vector<std::string>& warnings);
 
 }  // namespace specula

@@ -10,12 +10,15 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <new>
 #include <thread>
 #include <vector>
 
 #include "renderer/rgba8_image.h"
+#include "tests/support/paths.h"
 #include "specula/specula.h"
 
 // Counts heap allocations of this test program while `g_counting` is set.
@@ -287,6 +290,37 @@ TEST(PublicRenderer, AnEdgePixelUnderSupersamplingMixesCoverageAndBackground) {
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(p[c], 0.5f);
   EXPECT_FLOAT_EQ(pixels[(1 * 4 + 1) * 4 + 3], 1.0f);
   EXPECT_FLOAT_EQ(pixels[(1 * 4 + 3) * 4 + 3], 0.0f);
+}
+
+std::vector<std::byte> file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<char> chars((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::byte> bytes(chars.size());
+  std::memcpy(bytes.data(), chars.data(), chars.size());
+  return bytes;
+}
+
+// A .glb and a .gltf with an external buffer, loaded from memory, render the bytes of the same
+// files loaded from disk; a broken buffer is an error value that carries the given name.
+TEST(PublicScene, LoadingFromMemoryEqualsLoadingTheFile) {
+  SPECULA_REQUIRE_MODELS();
+  Renderer renderer(RendererOptions{2, {}});
+  for (const char* model : {"Duck/glTF-Binary/Duck.glb", "Duck/glTF/Duck.gltf"}) {
+    const std::filesystem::path path = test::model_path(model);
+    const Result<LoadedScene> from_file = load_gltf(path);
+    ASSERT_TRUE(from_file.ok()) << from_file.error();
+    const std::vector<std::byte> bytes = file_bytes(path);
+    const Result<LoadedScene> from_memory = load_gltf(bytes, "duck-in-memory", path.parent_path());
+    ASSERT_TRUE(from_memory.ok()) << from_memory.error();
+    EXPECT_EQ(from_memory->warnings, from_file->warnings);
+    EXPECT_EQ(render_public(renderer, from_memory->scene, {}, 160, 120),
+              render_public(renderer, from_file->scene, {}, 160, 120)) << model;
+  }
+  const std::vector<std::byte> glb = file_bytes(test::model_path("Duck/glTF-Binary/Duck.glb"));
+  const std::span<const std::byte> truncated(glb.data(), glb.size() / 2);
+  const Result<LoadedScene> broken = load_gltf(truncated, "half-a-duck.glb");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error().rfind("half-a-duck.glb: ", 0), 0u) << broken.error();
 }
 
 TEST(PublicVersion, MacrosMatchTheLibrary) {
