@@ -12,23 +12,28 @@ set_property(CACHE SPECULA_SIMD PROPERTY STRINGS avx2 scalar)
 if(NOT SPECULA_SIMD MATCHES "^(avx2|scalar)$")
   message(FATAL_ERROR "SPECULA_SIMD must be avx2 or scalar, not '${SPECULA_SIMD}'")
 endif()
-option(SPECULA_BUILD_TESTS "Build the GoogleTest suite (run by ctest)" ON)
-option(SPECULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
-option(SPECULA_BUILD_APPS "Build the specula command line (needs OpenImageIO, CLI11)" ON)
+# Apps, tests and benchmarks are built by default only when specula is the top-level project
+# (not when a parent project pulls it in with add_subdirectory).
+option(SPECULA_BUILD_TESTS "Build the GoogleTest suite (run by ctest)" ${PROJECT_IS_TOP_LEVEL})
+option(SPECULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(SPECULA_BUILD_APPS "Build the specula command line (needs OpenImageIO, CLI11)" ${PROJECT_IS_TOP_LEVEL})
+option(SPECULA_INSTALL "Install the library, its headers and CMake/pkg-config files" ON)
 set(SPECULA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# The default build type is a cache setting, so only the top-level project may choose it; the
+# variables below are scoped to specula's directories and do not reach a parent project.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # Flags every specula target gets: warnings, no contraction (fma is written explicitly, so results
 # do not depend on the optimiser; DESIGN.md determinism), and the lane ISA.
 add_library(specula_flags INTERFACE)
+target_compile_features(specula_flags INTERFACE cxx_std_20)
 target_compile_options(specula_flags INTERFACE -Wall -Wextra -ffp-contract=off)
 if(SPECULA_SIMD STREQUAL "avx2")
   target_compile_options(specula_flags INTERFACE -mavx2 -mfma)
@@ -41,33 +46,73 @@ if(SPECULA_SANITIZE)
 endif()
 
 # ---- dependencies -------------------------------------------------------------------------------
+include(GNUInstallDirs)
 find_package(glm REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 # ---- the library --------------------------------------------------------------------------------
 # One concept per file: every .cpp under shading/, scene/, raster/, renderer/ belongs to the library.
+# Compiled once (position-independent, hidden visibility: only SPECULA_API symbols are exported)
+# into a static and a shared library.
 file(GLOB_RECURSE SPECULA_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/shading/*.cpp ${PROJECT_SOURCE_DIR}/scene/*.cpp
      ${PROJECT_SOURCE_DIR}/raster/*.cpp ${PROJECT_SOURCE_DIR}/renderer/*.cpp)
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/specula/version.h @ONLY)
-add_library(specula STATIC ${SPECULA_SOURCES})
-add_library(specula::specula ALIAS specula)
-target_include_directories(specula
+add_library(specula_objects OBJECT ${SPECULA_SOURCES})
+set_target_properties(specula_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(specula_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
+         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(specula PUBLIC glm::glm Threads::Threads
-                              PRIVATE TinyGLTF::TinyGLTF $<BUILD_INTERFACE:specula_flags>)
+target_link_libraries(specula_objects PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF specula_flags)
 # The CPU check must run on CPUs without AVX: compile it for the baseline ISA.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shading/cpu_support.cpp
                             PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
+
+# SONAME policy: while the major version is 0, every minor version may change the ABI, so the
+# soname carries both (libspecula.so.0.1); from 1.0 on, only a major version breaks it
+# (libspecula.so.1). cmake/abi_symbols.txt lists the exported symbols; a test compares.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(SPECULA_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(SPECULA_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+foreach(kind static shared)
+  if(kind STREQUAL static)
+    set(target specula)
+    add_library(specula STATIC $<TARGET_OBJECTS:specula_objects>)
+  else()
+    set(target specula_shared)
+    add_library(specula_shared SHARED $<TARGET_OBJECTS:specula_objects>)
+    set_target_properties(specula_shared PROPERTIES OUTPUT_NAME specula VERSION ${PROJECT_VERSION}
+                          SOVERSION ${SPECULA_SOVERSION})
+    # Exports only specula's own namespace (the SPECULA_API symbols: everything else is hidden).
+    target_link_options(specula_shared PRIVATE
+                        -Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/exports.map -Wl,--no-undefined)
+    set_property(TARGET specula_shared APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/exports.map)
+  endif()
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_link_libraries(${target} PUBLIC glm::glm Threads::Threads PRIVATE TinyGLTF::TinyGLTF)
+  if(SPECULA_SANITIZE)
+    target_link_options(${target} PUBLIC $<BUILD_INTERFACE:-fsanitize=${SPECULA_SANITIZE}>)
+  endif()
+endforeach()
+add_library(specula::specula ALIAS specula_shared)
+add_library(specula::specula_static ALIAS specula)
 
 # Internal targets (apps, tests, bench) see the source tree and the same flags.
 add_library(specula_internal INTERFACE)
 target_include_directories(specula_internal INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(specula_internal INTERFACE specula specula_flags)
 
+if(SPECULA_INSTALL)
+  include(cmake/install.cmake)
+endif()
 if(SPECULA_BUILD_APPS)
   add_subdirectory(apps)
 endif()

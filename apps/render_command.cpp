@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "apps/command.h"
@@ -20,18 +21,23 @@
 namespace specula::cli {
 namespace {
 
+int hardware_threads() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n < 1024 ? n : 1024);
+}
+
 struct RenderArgs {
   std::string scene = "default";
   std::string output;
   int width = 1280, height = 720;
   std::string model;  // "" = the materials'
-  std::string cosn = "exact";
+  std::string cosn = "auto";  // the library's default too (include/specula/renderer.h)
   double tolerance = 1.0;
   double shininess = 0.0;
   bool has_shininess = false;  // --shininess given
   int camera = -1;
   int scene_index = -1;
-  int threads = 1;
+  int threads = hardware_threads();  // every core, as the library's Renderer by default
   int ssaa = 1;
   double exposure = 1.0;
   bool info = false;

@@ -53,3 +53,16 @@ add_library(public_cosn_header_alone OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pub
 target_include_directories(public_cosn_header_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(public_cosn_header_alone PRIVATE GTest::gtest)
 target_compile_options(public_cosn_header_alone PRIVATE -Wall -Wextra)
+
+# The shared library exports exactly the public API listed in cmake/abi_symbols.txt.
+add_test(NAME ExportedSymbolsMatchTheCommittedList
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_exports.py
+                 $<TARGET_FILE:specula_shared> ${PROJECT_SOURCE_DIR}/cmake/abi_symbols.txt)
+
+# The installed package used as an embedder would (scripts/test_installed_package.py): examples/
+# built against it (shared and static), the README's example compiled with pkg-config's flags.
+if(TARGET specula_cli)
+  add_test(NAME InstalledPackageBuildsTheExamplesAndTheReadmeExample
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/test_installed_package.py
+                   ${PROJECT_BINARY_DIR} $<TARGET_FILE:specula_cli>)
+endif()

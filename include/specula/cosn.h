@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "specula/export.h"
 #include "specula/result.h"
 
 namespace specula::cosn {
@@ -46,7 +47,7 @@ enum class BoundKind {
 };
 
 // "certified" or "estimated".
-std::string_view to_string(BoundKind kind);
+SPECULA_API std::string_view to_string(BoundKind kind);
 
 // One method of the library. The strings are static: they outlive every call.
 struct MethodInfo {
@@ -60,11 +61,16 @@ struct MethodInfo {
 };
 
 // Every method, in a stable order (references first, then roughly from most to least accurate).
-std::vector<MethodInfo> list_methods();
+SPECULA_API std::vector<MethodInfo> list_methods();
+
+class PreparedMethod;
+SPECULA_API Result<PreparedMethod> prepare(std::string_view method_name, double n);
+SPECULA_API Status eval(const PreparedMethod& prepared, std::span<const float> x,
+                        std::span<float> y);
 
 // A method prepared for one exponent: its per-exponent constants and its error bound. Cheap to
 // copy (copies share the same immutable state); obtained from prepare() only.
-class PreparedMethod {
+class SPECULA_API PreparedMethod {
  public:
   const MethodInfo& method() const;
   // n as the method evaluates it: the n given to prepare(), rounded to float.
@@ -78,21 +84,23 @@ class PreparedMethod {
   explicit PreparedMethod(std::shared_ptr<const State> state) : state_(std::move(state)) {}
   std::shared_ptr<const State> state_;
   friend Result<PreparedMethod> prepare(std::string_view method_name, double n);
-  friend Status eval(const PreparedMethod& prepared, std::span<const float> x, std::span<float> y);
+  friend Status eval(const PreparedMethod& prepared, std::span<const float> x,
+                        std::span<float> y);
 };
 
 // The method named `method_name`, prepared for exponent n in [0, 10000].
 // Errors: an unknown name (the message names it and lists the known methods); n NaN or outside
 // [0, 10000] (the message gives n and the range).
-Result<PreparedMethod> prepare(std::string_view method_name, double n);
+SPECULA_API Result<PreparedMethod> prepare(std::string_view method_name, double n);
 
 // y[i] = the prepared method's cosn(x[i], n) for every i. x and y may be the same span (in
 // place); no other overlap. Any size, no alignment needed; nothing outside y is written.
 // Error: x.size() != y.size() (the message gives both sizes; nothing is written).
-Status eval(const PreparedMethod& prepared, std::span<const float> x, std::span<float> y);
+SPECULA_API Status eval(const PreparedMethod& prepared, std::span<const float> x,
+                        std::span<float> y);
 
 // The double-precision reference: 0 for x <= 0 or NaN, 1 for x >= 1, else std::pow(x, n) with n
 // clamped to [0, 10000] (NaN counts as 0). No flush below 2^-24 (that is the methods' rule).
-double reference(double x, double n);
+SPECULA_API double reference(double x, double n);
 
 }  // namespace specula::cosn
