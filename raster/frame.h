@@ -91,6 +91,11 @@ struct Target {
   // `pixels` points at image row first_row (a band of the image, e.g. for a thread or a test);
   // only tiles whose pixel rows lie in the band may be rendered into it. 0: the whole image.
   int first_row = 0;
+  // Optional depth image (null: none), rows as `pixels` (starting at first_row): per pixel the
+  // reversed-Z depth (w - z) / (2w) of its nearest covered sample, 1 at the near plane, 0 at the
+  // far plane (and at infinity); 0 where no sample is covered.
+  float* depth = nullptr;
+  std::size_t depth_row_stride_bytes = 0;
 };
 
 // Counters and per-stage times. Times are seconds of the thread(s) that ran the stage.

@@ -63,10 +63,36 @@ void resolve_packed_rgba8(const Frame::State& frame, int tile, const Target& tar
   }
 }
 
+// The depth image of a tile: per pixel the largest (nearest) of its samples' depths, 0 where
+// none is covered. Scalar: an optional output, off the colour path.
+void resolve_depth(const Frame::State& frame, int tile, const Target& target,
+                   const TileWorker::State& w) {
+  const int s = frame.desc.ssaa;
+  const int tile_pixels = kTileSize / s;
+  const int px0 = (tile % frame.tiles_x) * tile_pixels, py0 = (tile / frame.tiles_x) * tile_pixels;
+  const int px1 = std::min(px0 + tile_pixels, frame.desc.width);
+  const int py1 = std::min(py0 + tile_pixels, frame.desc.height);
+  auto* base = reinterpret_cast<unsigned char*>(target.depth);
+  for (int py = py0; py < py1; ++py) {
+    float* row = reinterpret_cast<float*>(
+        base + static_cast<std::size_t>(py - target.first_row) * target.depth_row_stride_bytes);
+    for (int px = px0; px < px1; ++px) {
+      float nearest = 0.0f;
+      for (int sy = 0; sy < s; ++sy)
+        for (int sx = 0; sx < s; ++sx) {
+          const float d = w.depth[((py - py0) * s + sy) * kTileSize + (px - px0) * s + sx];
+          if (d != kNoDepth) nearest = std::max(nearest, d);
+        }
+      row[px] = nearest;
+    }
+  }
+}
+
 }  // namespace
 
 void resolve_tile(const Frame::State& frame, int tile, const Target& target,
                   const TileWorker::State& w) {
+  if (target.depth) resolve_depth(frame, tile, target, w);
   const int s = frame.desc.ssaa;
   if (s == 1 && target.format == Target::Format::rgba8_srgb) {
     resolve_packed_rgba8(frame, tile, target, w);

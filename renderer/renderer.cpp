@@ -87,6 +87,7 @@ struct Renderer::State {
   SceneFrame frame;
   FrameOptions frame_options;
   std::vector<unsigned char> band;  // one tile row of the whole image, for viewports
+  std::vector<float> band_depth;     // its depth, when a depth view is given
 };
 
 Renderer::Renderer(const RendererOptions& options) : state_(std::make_unique<State>()) {
@@ -124,7 +125,7 @@ void Renderer::cancel() {
 }
 
 Status Renderer::render(const Scene& scene, const RenderOptions& options, const ImageView& view,
-                        FrameReport* report) {
+                        FrameReport* report, const DepthView* depth) {
   State& st = *state_;
   if (!st.status) return st.status;
   if (st.busy.exchange(true, std::memory_order_acq_rel))
@@ -143,6 +144,16 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
     return Error{"view: row stride " + std::to_string(view.row_stride_bytes) +
                  " bytes is less than a row of " + std::to_string(view.width) + " pixels (" +
                  std::to_string(view.width * pixel_bytes) + " bytes)"};
+  if (depth) {
+    if (depth->depth == nullptr) return Error{"depth view: depth is null"};
+    if (depth->width != view.width || depth->height != view.height)
+      return Error{"depth view: size " + std::to_string(depth->width) + "x" +
+                   std::to_string(depth->height) + " differs from the view's " +
+                   std::to_string(view.width) + "x" + std::to_string(view.height)};
+    if (depth->row_stride_bytes < static_cast<std::size_t>(view.width) * sizeof(float))
+      return Error{"depth view: row stride " + std::to_string(depth->row_stride_bytes) +
+                   " bytes is less than a row of " + std::to_string(view.width) + " floats"};
+  }
   const Viewport& vp = options.viewport;
   const bool whole = vp.width == 0 && vp.height == 0;
   const int width = whole ? view.width : vp.width, height = whole ? view.height : vp.height;
@@ -163,6 +174,7 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
     if (whole || (vp.x == 0 && vp.y == 0 && view.width == width && view.height == height)) {
       target.pixels = view.pixels;
       target.row_stride_bytes = view.row_stride_bytes;
+      if (depth) target.depth = depth->depth, target.depth_row_stride_bytes = depth->row_stride_bytes;
       drawn = st.frame.draw(target, *st.pool, {}, &st.cancel);
     } else {
       // One tile row of the whole image at a time into the band, then the view's part of it out.
@@ -171,6 +183,11 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
       st.band.resize(band_stride * static_cast<std::size_t>(band_rows));
       target.pixels = st.band.data();
       target.row_stride_bytes = band_stride;
+      if (depth) {
+        st.band_depth.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(band_rows));
+        target.depth = st.band_depth.data();
+        target.depth_row_stride_bytes = static_cast<std::size_t>(width) * sizeof(float);
+      }
       const int end_y = vp.y + view.height;
       for (int row0 = vp.y - vp.y % band_rows; row0 < end_y && !drawn.cancelled; row0 += band_rows) {
         target.first_row = row0;
@@ -184,6 +201,11 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
                       st.band.data() + static_cast<std::size_t>(y - row0) * band_stride +
                           static_cast<std::size_t>(vp.x) * pixel_bytes,
                       static_cast<std::size_t>(view.width) * pixel_bytes);
+        for (int y = std::max(row0, vp.y); depth && y < std::min(row0 + band_rows, end_y); ++y)
+          std::memcpy(reinterpret_cast<unsigned char*>(depth->depth) +
+                          static_cast<std::size_t>(y - vp.y) * depth->row_stride_bytes,
+                      &st.band_depth[static_cast<std::size_t>(y - row0) * width + vp.x],
+                      static_cast<std::size_t>(view.width) * sizeof(float));
       }
     }
     if (drawn.cancelled) return Error{"cancelled"};

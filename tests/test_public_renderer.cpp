@@ -162,6 +162,47 @@ TEST(PublicRenderer, TwoRenderersOnTwoThreadsShareOneScene) {
   EXPECT_EQ(b, expected);
 }
 
+// The depth view: reversed-Z of the nearest sample, 0 where nothing is drawn; a strip's depth
+// equals the whole render's rows.
+TEST(PublicRenderer, DepthViewHoldsTheNearestSamplesReversedZ) {
+  Scene scene;
+  Mesh quad;  // a square at z = 0 facing +z, covering the left half of the view
+  quad.positions = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0}};
+  quad.normals.assign(4, {0, 0, 1});
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  scene.meshes.push_back(quad);
+  scene.materials.emplace_back();
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  Camera cam;  // orthographic from z = 2: depth (w - z) / (2w) of z_eye = -2 with near 1, far 5
+  cam.type = Camera::Type::orthographic;
+  cam.world[3] = glm::vec4(0, 0, 2, 1);
+  cam.znear = 1.0f, cam.zfar = 5.0f;
+  scene.cameras.push_back(cam);
+  Renderer renderer(RendererOptions{1, {}});
+  constexpr int kW = 64, kH = 48;
+  std::vector<uint8_t> pixels(kW * kH * 4);
+  std::vector<float> depth(kW * kH, -1.0f);
+  const ImageView view{pixels.data(), kW, kH, kW * 4, PixelFormat::rgba8_srgb};
+  const DepthView depth_view{depth.data(), kW, kH, kW * sizeof(float)};
+  RenderOptions o;
+  ASSERT_TRUE(renderer.render(scene, o, view, nullptr, &depth_view).ok());
+  // glm::ortho maps z_eye = -2 to z_ndc = (2 * 2 - (5 + 1)) / (5 - 1) = -0.5, so depth 0.75.
+  EXPECT_NEAR(depth[(kH / 2) * kW + kW / 4], 0.75f, 1e-6f);
+  EXPECT_EQ(depth[(kH / 2) * kW + 3 * kW / 4], 0.0f);  // nothing drawn
+  o.viewport = {kW, kH, 5, 7};
+  std::vector<float> part(20 * 30, -1.0f);
+  std::vector<uint8_t> part_pixels(20 * 30 * 4);
+  const ImageView part_view{part_pixels.data(), 20, 30, 20 * 4, PixelFormat::rgba8_srgb};
+  const DepthView part_depth{part.data(), 20, 30, 20 * sizeof(float)};
+  ASSERT_TRUE(renderer.render(scene, o, part_view, nullptr, &part_depth).ok());
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 20; ++x) ASSERT_EQ(part[y * 20 + x], depth[(y + 7) * kW + x + 5]) << x << "," << y;
+  const DepthView wrong{depth.data(), kW - 1, kH, kW * sizeof(float)};
+  o.viewport = {};
+  EXPECT_NE(renderer.render(scene, o, view, nullptr, &wrong).error().find("depth view"),
+            std::string::npos);
+}
+
 TEST(PublicRenderer, BadArgumentsAreErrorValuesAndTheViewIsUntouched) {
   const Scene scene = default_scene();
   Renderer renderer(RendererOptions{1, {}});

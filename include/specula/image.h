@@ -26,6 +26,16 @@ struct ImageView {
   PixelFormat format = PixelFormat::rgba8_srgb;
 };
 
+// An optional depth image of the same width and height as the colour view, one float per pixel:
+// the reversed-Z depth (w - z) / (2w) of the pixel's nearest covered sample, where z and w are
+// the sample's clip coordinates under the camera's OpenGL-style projection: 1 at the near plane,
+// 0 at the far plane (and at infinity), 0 where no sample is covered.
+struct DepthView {
+  float* depth = nullptr;
+  int width = 0, height = 0;
+  std::size_t row_stride_bytes = 0;  // >= width * 4
+};
+
 // Bytes per pixel of a format.
 constexpr std::size_t bytes_per_pixel(PixelFormat f) { return f == PixelFormat::rgba8_srgb ? 4 : 16; }
 

@@ -126,13 +126,13 @@ class SPECULA_API Renderer {
   // Worker count (the calling thread included).
   int threads() const;
 
-  // Draws `scene` into `view` (and the report into *report when given; its vectors keep their
-  // capacity, so a reused report allocates nothing). Errors are values, with nothing written to
+  // Draws `scene` into `view` (and the report into *report, the depth into *depth when given; a
+  // reused report's vectors keep their capacity, so it allocates nothing). Errors are values, with nothing written to
   // the view: bad options (a message naming the value), a view whose size, stride or pointer
   // does not fit, scene indices out of range, "busy", out of memory. A cancelled frame returns
   // the error "cancelled" and leaves the view partly drawn.
   Status render(const Scene& scene, const RenderOptions& options, const ImageView& view,
-                FrameReport* report = nullptr);
+                FrameReport* report = nullptr, const DepthView* depth = nullptr);
 
   // Stops the frame in progress, if any, between tiles; render() then returns "cancelled".
   // Thread-safe; no effect when no frame is running.
