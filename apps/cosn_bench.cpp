@@ -40,20 +40,27 @@ Inputs make_inputs(double n) {
   return in;
 }
 
+// Collects the times by benchmark name ("who/n/input/mode"); a major progress step per n.
 class Collector : public benchmark::BenchmarkReporter {
  public:
-  explicit Collector(int total) : total_(total) {}
+  Collector(int total, ProgressMode mode) : progress_("cosn bench", total, mode) {}
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      ns[r.run_name.function_name] = r.GetAdjustedCPUTime() / kVectors;
-      std::fprintf(stderr, "\rcosn bench: %d/%d", ++done_, total_);
+      const std::string& name = r.run_name.function_name;
+      ns[name] = r.GetAdjustedCPUTime() / kVectors;
+      const size_t a = name.find('/'), b = name.find('/', a + 1);
+      const std::string n = name.substr(a + 1, b - a - 1);
+      if (n != n_) progress_.begin("n = " + (n_ = n));
+      progress_.step();
     }
   }
+  void finish_progress() { progress_.finish(); }
   std::map<std::string, double> ns;
 
  private:
-  int total_, done_ = 0;
+  ProgressBar progress_;
+  std::string n_;
 };
 
 std::string key(const std::string& who, double n, const char* input, bool ftz) {
@@ -62,7 +69,7 @@ std::string key(const std::string& who, double n, const char* input, bool ftz) {
 }  // namespace
 
 void run_bench(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
-               double min_time, const std::string& csv) {
+               double min_time, const std::string& csv, ProgressMode progress) {
   const auto& peers = pow_peers();
   static std::vector<Inputs> inputs;  // kept alive for the benchmark lambdas
   inputs.clear();
@@ -125,10 +132,10 @@ void run_bench(const std::vector<const cosn::Method*>& methods, const std::vecto
   char arg0[] = "specula";
   char* argv[] = {arg0, nullptr};
   benchmark::Initialize(&argc, argv);
-  Collector collector(total);
+  Collector collector(total, progress);
   benchmark::RunSpecifiedBenchmarks(&collector);
+  collector.finish_progress();
   benchmark::ClearRegisteredBenchmarks();
-  std::fprintf(stderr, "\n");
 
   std::printf("cos^n bench: ns per eight lanes (Google Benchmark CPU time, min time %.3g s per "
               "entry, one thread, %s lanes); ns/8: method through the span entry (1024 values per call), call: one Method::eval call per eight lanes; xPEER = PEER ns / method span ns\n",

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/progress_bar.h"
 #include "shading/cosn/cosn.h"
 
 namespace specula::cli::cosn_cli {
@@ -32,9 +33,13 @@ std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
 void run_accuracy(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
                   const std::string& csv);
+// The (x, n) grid errors of every method: the grid as CSV into `csv` (when not empty) and, when
+// `out_dir` is not empty, one heatmap per method drawn from that CSV by bench/plot_stability.py
+// (cosn-stability-METHOD.png; Failure before any work when no Python with matplotlib is found).
 void run_stability(const std::vector<const cosn::Method*>& methods, const std::string& csv,
                    const std::string& out_dir);
+// `progress`: how the count of finished measurements is shown on stderr (progress_bar.h).
 void run_bench(const std::vector<const cosn::Method*>& methods, const std::vector<double>& ns,
-               double min_time, const std::string& csv);
+               double min_time, const std::string& csv, ProgressMode progress);
 
 }  // namespace specula::cli::cosn_cli

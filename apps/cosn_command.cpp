@@ -125,6 +125,7 @@ void setup_cosn(CLI::App& app) {
   struct Options {
     std::string n, methods = "all", csv, out;
     double min_time = 0.05;
+    bool quiet = false;
   };
   static Options accuracy, bench, stability;
 
@@ -152,19 +153,22 @@ void setup_cosn(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.001, 60.0));
   ben->add_option("--csv", bench.csv, "Also write the table as CSV to FILE");
+  ben->add_flag("--quiet", bench.quiet, "No progress on stderr (by default: a redrawn bar on a terminal, "
+                                        "else one line per n)");
   ben->callback([] {
     const auto methods = cosn_cli::parse_methods(bench.methods);
     const auto ns = bench_n->count() == 0 ? cosn_cli::default_exponents() : cosn_cli::parse_exponents(bench.n);
     if (!bench.csv.empty()) check_output_path(bench.csv);
-    cosn_cli::run_bench(methods, ns, bench.min_time, bench.csv);
+    cosn_cli::run_bench(methods, ns, bench.min_time, bench.csv, progress_mode(bench.quiet));
   });
 
   CLI::App* sta = cosn->add_subcommand(
       "stability", "Error over an (x, n) grid (x dense near 1 and near 0, n from 0.25 to 10000) "
-                   "as CSV and heatmap PNGs marking error > 1/255, plus the special-input table");
+                   "as CSV and heatmap charts (matplotlib) outlining error > 1/255, plus the "
+                   "special-input table");
   sta->add_option("--methods", stability.methods, "Comma-separated method names, or all")->capture_default_str();
   sta->add_option("--csv", stability.csv, "Write the grid errors as CSV to FILE");
-  sta->add_option("--out", stability.out, "Write one heatmap PNG per method into DIR");
+  sta->add_option("--out", stability.out, "Write one heatmap chart per method into DIR (needs Python 3 with matplotlib)");
   sta->callback([] {
     const auto methods = cosn_cli::parse_methods(stability.methods);
     if (!stability.csv.empty()) check_output_path(stability.csv);

@@ -11,7 +11,7 @@
 //   methods.csv             name, formula and source of each method
 //   stability_summary.csv   per method: where on the stability grid the error exceeds 1/255
 //   measurements.txt        the tables the measurements print
-//   *.png                   the charts and the stability heatmaps
+//   *.png                   the charts and the stability heatmaps (all drawn by the script)
 //   specula-files.txt       what this run wrote (staging_folder.h: a rerun removes stale files)
 // Nothing is half-written: files are made in a staging folder inside DIR and moved in at the end.
 #include <fcntl.h>
@@ -47,6 +47,7 @@ struct ReportArgs {
   std::string n_list = "0.5,1,2,3,5,8,12,16,32,50,64,100,128,256,512,1000";
   std::string methods = "all";
   double min_time = 0.02;  // seconds per Google Benchmark entry
+  bool quiet = false;      // no progress on stderr
 };
 
 // While alive, stdout and stderr go to the end of `log` (the tables the measurement functions
@@ -160,8 +161,9 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
   const fs::path log = dir / "measurements.txt";
   const fs::path piece = dir / ".piece.csv";
 
-  ProgressBar progress("cosn report", 2 * ns.size() + methods.size() + 1);
+  ProgressBar progress("cosn report", 2 * ns.size() + methods.size() + 1, progress_mode(a.quiet));
   std::string accuracy, bench, stability;
+  progress.begin(cosn_cli::format("accuracy, %zu exponents", ns.size()));
   for (double n : ns) {
     {
       OutputToLog quiet(log);
@@ -171,20 +173,23 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
     progress.step();
     InterruptionScope::check();
   }
+  progress.begin("error of the pow peers");
   const std::string peers = pow_peers_accuracy(ns);
+  progress.begin(cosn_cli::format("bench, %zu exponents", ns.size()));
   for (double n : ns) {
     {
       OutputToLog quiet(log);
-      cosn_cli::run_bench(methods, {n}, a.min_time, piece.string());
+      cosn_cli::run_bench(methods, {n}, a.min_time, piece.string(), ProgressMode::quiet);
     }
     append_csv(bench, piece);
     progress.step();
     InterruptionScope::check();
   }
+  progress.begin(cosn_cli::format("stability grid, %zu methods", methods.size()));
   for (const cosn::Method* m : methods) {
     {
       OutputToLog quiet(log);
-      cosn_cli::run_stability({m}, piece.string(), dir.string());
+      cosn_cli::run_stability({m}, piece.string(), "");
     }
     append_csv(stability, piece);
     progress.step();
@@ -194,10 +199,11 @@ void run_report(const ReportArgs& a, const std::string& command_line) {
   cosn_cli::write_file_atomically(dir / "bench.csv", bench);
   cosn_cli::write_file_atomically(dir / "pow_peers_accuracy.csv", peers);
   cosn_cli::write_file_atomically(dir / "methods.csv", methods_csv(methods));
-  // The full (x, n) grid is 65536 rows per method: the script summarises it, the heatmaps show
-  // it, and `cosn stability --csv` writes it; the report does not keep it.
+  // The full (x, n) grid is 65536 rows per method: the script summarises it and draws the
+  // heatmaps from it, and `cosn stability --csv` writes it; the report does not keep it.
   const fs::path grid = dir / ".stability-grid.csv";
   cosn_cli::write_file_atomically(grid, stability);
+  progress.begin("charts and report.html");
   plot.run({dir.string(), grid.string(), kLaneIsa, cosn_cli::format("%g", a.min_time), command_line});
   fs::remove(grid);
   progress.step();
@@ -227,6 +233,8 @@ void setup_report(CLI::App& app) {
   cmd->add_option("--min-time", args->min_time, "seconds per Google Benchmark entry")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 60.0));
+  cmd->add_flag("--quiet", args->quiet,
+                "no progress on stderr (by default: a redrawn bar on a terminal, else one line per step)");
   cmd->callback([args] {
     const std::string line = "specula cosn report --out " + args->out + " --n " + args->n_list +
                              " --methods " + args->methods + " --min-time " +

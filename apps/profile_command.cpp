@@ -8,7 +8,10 @@
 //   profile.csv             one row per (method, n)
 //   frame_time_vs_n.png     frame time against n, one line per method
 //   frame_time_vs_error.png frame time against the max 8-bit difference, one point per (method, n)
-//   worst_error.png         |method - exact| x gain for the (method, n) with the largest error
+//                           marked by n, joined per method in order of n
+//   worst_error.png         |method - exact| per pixel (max over R, G, B, in 8-bit levels) for the
+//                           (method, n) with the largest error, with its colour scale
+// The charts are drawn by bench/plot_profile.py.
 //   specula-files.txt       what this run wrote (staging_folder.h: a rerun removes stale files)
 // Nothing is half-written: files are made in a staging folder inside DIR and moved in at the end.
 #include <unistd.h>
@@ -47,6 +50,7 @@ struct ProfileArgs {
   int threads = 1;
   std::string model;  // "" = the materials'
   double gain = 0.0;  // 0: 255 / max difference
+  bool quiet = false;  // no progress on stderr
 };
 
 // One (method, n) measurement.
@@ -169,11 +173,13 @@ void run_profile(const ProfileArgs& a) {
   StagingFolder staging(out);
 
   std::vector<Row> rows;
-  ProgressBar progress("profile", ns.size() * (methods.size() + 1));
+  ProgressBar progress("profile", ns.size() * (methods.size() + 1), progress_mode(a.quiet));
   std::vector<uint8_t> worst_a, worst_b;
   Row worst;
   worst.max_diff = -1;
-  for (const double n : ns) {
+  for (size_t i = 0; i < ns.size(); ++i) {
+    const double n = ns[i];
+    progress.begin(cosn_cli::format("n = %g (%zu of %zu)", n, i + 1, ns.size()));
     FrameOptions options = base;
     options.overrides.shininess = static_cast<float>(n);
     options.cosn = "exact";
@@ -215,22 +221,26 @@ void run_profile(const ProfileArgs& a) {
       InterruptionScope::check();
     }
   }
-  progress.finish();
 
-  // The error image of the worst case: |difference| x gain per channel, alpha opaque.
+  // The worst case's difference in 8-bit levels, max over R, G, B, as a grey image for the
+  // script (not kept); the colour scale of its chart spans 0 .. 255 / gain levels.
   const double gain = a.gain > 0 ? a.gain : (worst.max_diff > 0 ? 255.0 / worst.max_diff : 1.0);
-  std::vector<uint8_t> error_image(worst_a.size());
+  std::vector<uint8_t> difference(worst_a.size());
   for (size_t p = 0; p < worst_a.size(); p += 4) {
-    for (int c = 0; c < 3; ++c) {
-      const double d = std::abs(int(worst_a[p + c]) - int(worst_b[p + c])) * gain;
-      error_image[p + c] = static_cast<uint8_t>(std::min(255.0, std::round(d)));
-    }
-    error_image[p + 3] = 255;
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(worst_a[p + c]) - int(worst_b[p + c])));
+    difference[p] = difference[p + 1] = difference[p + 2] = static_cast<uint8_t>(d);
+    difference[p + 3] = 255;
   }
   const std::filesystem::path csv = staging.path() / "profile.csv";
+  const std::filesystem::path levels = staging.path() / ".worst-difference.png";
   cosn_cli::write_file_atomically(csv, csv_of(rows));
-  write_png_srgb8(staging.path() / "worst_error.png", a.width, a.height, error_image.data());
-  plot.run({csv.string(), staging.path().string()});
+  write_png_srgb8(levels, a.width, a.height, difference.data());
+  progress.begin("charts");
+  plot.run({csv.string(), staging.path().string(), "--worst", levels.string(), worst.method,
+            cosn_cli::format("%g", worst.n), cosn_cli::format("%.6g", 255.0 / gain)});
+  std::filesystem::remove(levels);
+  progress.finish();
   staging.commit();
 
   std::printf("%-18s %7s %10s %18s %7s %8s %9s %10s\n", "method", "n", "median_ms", "spread_ms",
@@ -240,8 +250,8 @@ void run_profile(const ProfileArgs& a) {
                 r.n, r.median_ms, r.min_ms, r.max_ms, 100.0 * r.shade_share, r.max_diff, r.psnr,
                 static_cast<unsigned long long>(r.differing_pixels), r.chosen.empty() ? "" : "  ",
                 r.chosen.c_str());
-  std::printf("worst case: %s at n = %g (max difference %d levels), error image gain %.3g\n",
-              worst.method.c_str(), worst.n, worst.max_diff, gain);
+  std::printf("worst case: %s at n = %g (max difference %d levels), error image scale 0..%.3g levels\n",
+              worst.method.c_str(), worst.n, worst.max_diff, 255.0 / gain);
   std::error_code ec;
   std::printf("wrote %s\n", std::filesystem::absolute(out, ec).c_str());
 }
@@ -267,8 +277,11 @@ void setup_profile(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "render threads")->capture_default_str();
   cmd->add_option("--model", args->model, "phong | blinn: override every material's model");
-  cmd->add_option("--gain", args->gain, "error image gain (0: 255 / max difference)")
+  cmd->add_option("--gain", args->gain,
+                  "error image colour scale: its top is 255 / GAIN levels (0: the max difference)")
       ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet,
+                "no progress on stderr (by default: a redrawn bar on a terminal, else one line per n)");
   cmd->callback([args] { run_profile(*args); });
 }
 

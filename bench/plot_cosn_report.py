@@ -7,6 +7,7 @@
                          or every measured n when none was)
   cost_vs_n.png          ns per eight lanes against n: lobe / uniform inputs x IEEE / FTZ modes
   error_vs_n.png         max abs error against n, with the 1/255 and 1/1023 lines
+  cosn-stability-M.png   the stability heatmap of method M (plot_stability.py)
   stability_summary.csv  per method: where on the grid the error exceeds 1/255
   report.html            all of it, with a text per method generated from the numbers
 Usage: plot_cosn_report.py DIR GRID_CSV LANES MIN_TIME COMMAND
@@ -24,6 +25,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from plot_axes import plain_log_ticks  # noqa: E402
+from plot_stability import heatmap  # noqa: E402
 
 PARETO_N = [1, 8, 32, 128, 1000]
 LEVEL8, LEVEL10 = 1 / 255, 1 / 1023
@@ -165,6 +168,7 @@ def pareto_chart(d, n, col, folder):
     ax.scatter([], [], marker="s", color="black", label="exact pow peers (library pow)")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain_log_ticks(ax.yaxis, min(p[0] for p in pts), max(p[0] for p in pts))
     ax.set_xlabel("max abs error over x in [0, 1] against double pow (log; 0 drawn at 1e-9)")
     ax.set_ylabel("cost, ns per eight lanes (log; lobe inputs, FTZ+DAZ)")
     ax.set_title("Cost against error at n = %s" % fmt_n(n))
@@ -181,6 +185,7 @@ def pareto_chart(d, n, col, folder):
 
 def cost_chart(d, col, folder):
     fig, axes = plt.subplots(2, 2, figsize=(12, 8), sharex=True, sharey=True)
+    costs = list(d.cost.values())
     for row, inp in enumerate(["lobe", "uniform"]):
         for c, mode in enumerate(["ieee", "ftz"]):
             ax = axes[row][c]
@@ -194,6 +199,8 @@ def cost_chart(d, col, folder):
                         label=who + (" (pow)" if peer else ""), **style)
             ax.set_xscale("log")
             ax.set_yscale("log")
+            plain_log_ticks(ax.xaxis, min(d.ns), max(d.ns))
+            plain_log_ticks(ax.yaxis, min(costs), max(costs))
             ax.grid(True, which="both", alpha=0.25)
             ax.set_title("%s inputs, %s" % (inp, "IEEE" if mode == "ieee" else "FTZ+DAZ"), fontsize=10)
             if row == 1:
@@ -220,6 +227,7 @@ def error_chart(d, col, folder):
     ax.axhline(LEVEL10, color="darkorange", ls="-.", lw=1.2, label="1/1023 (one 10-bit level)")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain_log_ticks(ax.xaxis, min(d.ns), max(d.ns))
     ax.set_xlabel("exponent n (log)")
     ax.set_ylabel("max abs error over x in [0, 1] (log; 0 drawn at 1e-9)")
     ax.set_title("Error against n, against double pow with the cosn rule (IEEE mode)")
@@ -330,8 +338,9 @@ img { max-width: 100%%; border: 1px solid #ddd; }
 table { border-collapse: collapse; font-size: 0.9em; }
 td, th { border: 1px solid #ccc; padding: 2px 6px; text-align: right; }
 td:first-child, th:first-child { text-align: left; }
-.method { margin: 1em 0; padding: 0.5em 1em; background: #f6f6f6; }
-.heat { display: inline-block; width: 260px; margin: 4px; text-align: center; font-size: 0.85em; }
+.method { margin: 1em 0; padding: 0.5em 1em; background: #f6f6f6; display: flex; flex-wrap: wrap; gap: 1em; }
+.method .text { flex: 1 1 380px; }
+.heat { flex: 0 1 620px; text-align: center; font-size: 0.85em; }
 code { background: #eee; padding: 0 3px; }
 </style></head><body>
 <h1>specula: the cos^n method library</h1>
@@ -375,13 +384,12 @@ Timings on a shared machine vary by tens of percent between runs; compare within
             "%.3g..%.3g" % (min(ts), max(ts)) if ts else "", ", ".join(front) or "none"))
     parts.append("</table>")
     parts.append("<h2>Methods</h2><p>Each text is generated from the measurements above. Beside it, the "
-                 "method's stability heatmap: the error over (x, n), n from 0.25 to 10000 (log) to the "
-                 "right; x = 1 at the top, 1/2 in the middle, 0 at the bottom (both halves log-spaced "
-                 "toward their end). Blue: error &le; 1/255 (darker = smaller); red to yellow: the "
-                 "failure region, error &gt; 1/255 (yellow = 1).</p>")
+                 "method's stability heatmap: the error over the (n, x) grid of <code>cosn stability</code>, "
+                 "blue where it is &le; 1/255, red to yellow above, the failure region outlined.</p>")
     for m in d.methods:
         info = d.info[m]
-        parts.append('<div class="method" id="method-%s"><h3>%s</h3><p><code>%s</code> &mdash; %s</p><ul>%s</ul>'
+        parts.append('<div class="method" id="method-%s"><div class="text"><h3>%s</h3><p><code>%s</code> '
+                     '&mdash; %s</p><ul>%s</ul></div>'
                      % (e(m), e(m), e(info["formula"]), e(info["source"]),
                         "".join("<li>%s</li>" % t for t in texts[m])))
         parts.append('<div class="heat"><img src="cosn-stability-%s.png" alt="stability of %s"><br>'
@@ -404,6 +412,8 @@ def main():
     cost_chart(d, col, folder)
     error_chart(d, col, folder)
     stab = stability_summary(d, folder)
+    for m in d.methods:
+        heatmap(m, d.grid[m], os.path.join(folder, "cosn-stability-%s.png" % m))
     on_front = {n: pareto[n][1] for n in pareto}
     texts = {m: method_text(d, m, on_front, pareto_ns, stab[m]) for m in d.methods}
     write_html(d, folder, lanes, min_time, command, pareto, texts, stab)
