@@ -1,11 +1,15 @@
 // `specula cosn ...` on bad input: a clear message, exit code 2, and no output file. And the
-// happy paths write their files (small --n/--methods so the test stays fast).
+// happy paths write their files (small --n/--methods so the test stays fast): heatmaps that are
+// complete PNGs of a size that reads on a laptop screen, and progress that suits a log.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
+#include "tests/cli_stderr.h"
+#include "tests/png_file.h"
 #include "tests/support/cli_fixture.h"
 
 namespace specula::test {
@@ -75,13 +79,70 @@ TEST_F(CosnCli, AccuracyWritesCsvWithOneRowPerMethodAndExponent) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
 
-TEST_F(CosnCli, StabilityWritesOneHeatmapPerMethod) {
+// A chart that reads on a laptop screen: at least 700 x 500 pixels, at most 1600 x 1200.
+void expect_readable_chart(const fs::path& png) {
+  const auto size = read_png_size(png);
+  ASSERT_TRUE(size) << png << " is not a complete PNG";
+  EXPECT_GE(size->width, 700u) << png;
+  EXPECT_GE(size->height, 500u) << png;
+  EXPECT_LE(size->width, 1600u) << png;
+  EXPECT_LE(size->height, 1200u) << png;
+}
+
+TEST_F(CosnCli, StabilityWritesOneHeatmapChartPerMethodAndNothingElse) {
   const auto out = dir / "maps";
   const auto r = specula("cosn stability --methods schlick,limit-k4 --out " + shell_quote(out.string()));
+  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(fs::is_regular_file(out / "cosn-stability-schlick.png"));
-  EXPECT_TRUE(fs::is_regular_file(out / "cosn-stability-limit-k4.png"));
-  EXPECT_GT(fs::file_size(out / "cosn-stability-schlick.png"), 1000u);
+  expect_readable_chart(out / "cosn-stability-schlick.png");
+  expect_readable_chart(out / "cosn-stability-limit-k4.png");
+  // The grid the charts were drawn from was a temporary file.
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
+}
+
+// With --csv the charts are drawn from that file, which stays: 256 n x 256 x rows per method.
+TEST_F(CosnCli, StabilityWithCsvKeepsTheGridAndDrawsFromIt) {
+  const auto out = dir / "maps";
+  const auto csv = dir / "grid.csv";
+  const auto r = specula("cosn stability --methods sg --csv " + shell_quote(csv.string()) + " --out " +
+                         shell_quote(out.string()));
+  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_csv(csv).size(), 256u * 256u);
+  expect_readable_chart(out / "cosn-stability-sg.png");
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+}
+
+// The heatmaps need matplotlib: without it, exit 2 before any work, no file written.
+TEST_F(CosnCli, StabilityChartsWithoutMatplotlibExitTwoBeforeAnyWork) {
+  const auto out = dir / "maps";
+  const auto r = specula_with("SPECULA_PYTHON=/bin/false",
+                              "cosn stability --methods schlick --csv " + q(dir / "grid.csv") + " --out " +
+                                  shell_quote(out.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("matplotlib"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "grid.csv"));
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+}
+
+// Progress on stderr that is not a terminal: one line per n, no carriage return; --quiet: none.
+TEST_F(CosnCli, BenchProgressIsOneLinePerExponentOffATerminalAndNoneWhenQuiet) {
+  const auto err = dir / "stderr.txt";
+  const std::string args = "cosn bench --methods schlick --n 8,1000 --min-time 0.001 --csv " + q(dir / "b.csv");
+  const auto r = specula_stderr_to(err, args);
+  ASSERT_EQ(r.exit_code, 0) << r.output << read_file(err);
+  const std::string progress = read_file(err);
+  EXPECT_EQ(progress.find('\r'), std::string::npos) << progress;
+  // Half the measurements are done when the second n begins.
+  const std::regex lines(R"(cosn bench: n = 8 \(0/(\d+) steps done\)\ncosn bench: n = 1000 \((\d+)/\1 steps done\)\n)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(progress, m, lines)) << progress;
+  EXPECT_EQ(2 * std::stoi(m[2]), std::stoi(m[1])) << progress;
+  const auto quiet = specula_stderr_to(err, args + " --quiet");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(read_file(err), "");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // `specula cosn report`: bad input exits 2 naming the problem and leaves the report folder as it
 // was (not created when it did not exist); a small real run writes a report that opens offline
 // (every image it shows is in the folder, nothing is fetched from elsewhere), the CSVs it shows
-// with one row per measurement, and a generated text per method.
+// with one row per measurement, a generated text per method, charts that are complete PNGs of a
+// size that reads on a laptop screen, and progress that suits a log (or none, with --quiet).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "tests/cli_stderr.h"
+#include "tests/png_file.h"
 #include "tests/support/cli_fixture.h"
 
 namespace specula::test {
@@ -105,12 +108,22 @@ TEST_F(CosnReportCli, PythonWithoutMatplotlibIsAClearErrorBeforeAnyWork) {
 
 TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
   const fs::path out = dir / "report";
-  const CommandResult r =
+  const fs::path err = dir / "stderr.txt";
+  const CommandResult r = specula_stderr_to(
       // (A method or n given twice is measured once.)
-      report("--methods schlick,exp2-poly-mid,schlick --n 8,1000,8 --min-time 0.001 --out " + q(out));
-  if (r.exit_code == 2 && r.output.find("matplotlib") != std::string::npos)
-    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << r.output;
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+      err, "cosn report --methods schlick,exp2-poly-mid,schlick --n 8,1000,8 --min-time 0.001 --out " + q(out));
+  const std::string progress = read_file(err);
+  if (r.exit_code == 2 && progress.find("matplotlib") != std::string::npos)
+    GTEST_SKIP() << "Python 3 with matplotlib is missing: " << progress;
+  ASSERT_EQ(r.exit_code, 0) << r.output << progress;
+  // stderr is a file, not a terminal: one line per major step, no carriage-return redraws.
+  EXPECT_EQ(progress.find('\r'), std::string::npos) << progress;
+  EXPECT_EQ(progress,
+            "cosn report: accuracy, 2 exponents (0/7 steps done)\n"
+            "cosn report: error of the pow peers (2/7 steps done)\n"
+            "cosn report: bench, 2 exponents (2/7 steps done)\n"
+            "cosn report: stability grid, 2 methods (4/7 steps done)\n"
+            "cosn report: charts and report.html (6/7 steps done)\n");
 
   const std::string page = read_file(out / "report.html");
   ASSERT_FALSE(page.empty());
@@ -121,8 +134,13 @@ TEST_F(CosnReportCli, SmallRunWritesASelfContainedReport) {
     images.insert((*it)[1].str());
   for (const std::string& src : images) {
     EXPECT_EQ(src.find('/'), std::string::npos) << src;
-    EXPECT_TRUE(fs::is_regular_file(out / src)) << src;
-    EXPECT_GT(fs::file_size(out / src), 1000u) << src;
+    // Every chart reads on a laptop screen: at least 700 x 500 pixels, at most 1600 x 1200.
+    const auto size = read_png_size(out / src);
+    ASSERT_TRUE(size) << src << " is not a complete PNG";
+    EXPECT_GE(size->width, 700u) << src;
+    EXPECT_GE(size->height, 500u) << src;
+    EXPECT_LE(size->width, 1600u) << src;
+    EXPECT_LE(size->height, 1200u) << src;
   }
   for (const char* chart : {"pareto_n8.png", "pareto_n1000.png", "cost_vs_n.png", "error_vs_n.png",
                             "cosn-stability-schlick.png", "cosn-stability-exp2-poly-mid.png"})
@@ -187,8 +205,11 @@ TEST_F(CosnReportCli, RerunRemovesOnlyTheStaleFilesOfThePreviousReport) {
   ASSERT_TRUE(fs::is_regular_file(out / "pareto_n1000.png"));
   std::ofstream(out / "my-notes.txt") << "the user's";
 
-  const CommandResult second = report("--n 8" + rest);
-  ASSERT_EQ(second.exit_code, 0) << second.output;
+  // --quiet: nothing at all on stderr.
+  const fs::path err = dir / "stderr.txt";
+  const CommandResult second = specula_stderr_to(err, "cosn report --quiet --n 8" + rest);
+  ASSERT_EQ(second.exit_code, 0) << second.output << read_file(err);
+  EXPECT_EQ(read_file(err), "");
   EXPECT_FALSE(fs::exists(out / "pareto_n1000.png"));
   EXPECT_TRUE(fs::is_regular_file(out / "pareto_n8.png"));
   EXPECT_TRUE(fs::is_regular_file(out / "report.html"));

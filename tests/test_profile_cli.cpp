@@ -1,12 +1,15 @@
 // `specula profile`: the table it writes is complete and its error columns are real (the exact
 // baseline differs by 0, a shape-only approximation by many levels, auto stays within the
-// tolerance), and bad input leaves nothing behind.
+// tolerance), its charts are complete PNGs of a size that reads on a laptop screen, its progress
+// suits a log (or is absent, with --quiet), and bad input leaves nothing behind.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "tests/cli_stderr.h"
+#include "tests/png_file.h"
 #include "tests/support/cli_fixture.h"
 
 namespace specula::test {
@@ -20,13 +23,28 @@ class ProfileCli : public CliTest {
 };
 
 TEST_F(ProfileCli, WritesOneRowPerMethodAndExponentWithRealErrors) {
-  const CommandResult r = profile(
-      "sphere:2000:2 --n 8,256 --methods schlick,exp2-poly-mid --width 96 --height 54 --repeat 1 "
-      "--out " + q(dir.path));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"profile.csv", "frame_time_vs_n.png", "frame_time_vs_error.png", "worst_error.png"})
-    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f << "\n" << r.output;
-  const auto rows = read_csv(dir / "profile.csv");
+  const fs::path out = dir / "profile", err = dir / "stderr.txt";
+  const CommandResult r = specula_stderr_to(
+      err, "profile sphere:2000:2 --n 8,256 --methods schlick,exp2-poly-mid --width 96 --height 54 --repeat 1 "
+           "--out " + q(out));
+  const std::string progress = read_file(err);
+  ASSERT_EQ(r.exit_code, 0) << r.output << progress;
+  // stderr is a file, not a terminal: one line per n and one for the charts, no redraws.
+  EXPECT_EQ(progress,
+            "profile: n = 8 (1 of 2) (0/8 steps done)\n"
+            "profile: n = 256 (2 of 2) (4/8 steps done)\n"
+            "profile: charts (8/8 steps done)\n");
+  EXPECT_TRUE(fs::is_regular_file(out / "profile.csv"));
+  // The charts read on a laptop screen (the error image too, although the frame is 96 x 54).
+  for (const char* f : {"frame_time_vs_n.png", "frame_time_vs_error.png", "worst_error.png"}) {
+    const auto size = read_png_size(out / f);
+    ASSERT_TRUE(size) << f << " is not a complete PNG\n" << r.output;
+    EXPECT_GE(size->width, 700u) << f;
+    EXPECT_GE(size->height, 350u) << f;
+    EXPECT_LE(size->width, 1600u) << f;
+    EXPECT_LE(size->height, 1200u) << f;
+  }
+  const auto rows = read_csv(out / "profile.csv");
   ASSERT_EQ(rows.size(), 2u * 4u);  // n x (exact, schlick, exp2-poly-mid, auto)
   int schlick_worst = 0;
   for (const auto& row : rows) {
@@ -41,8 +59,19 @@ TEST_F(ProfileCli, WritesOneRowPerMethodAndExponentWithRealErrors) {
     if (row.at("method") == "schlick") schlick_worst = std::max(schlick_worst, diff);
   }
   EXPECT_GT(schlick_worst, 1) << "Schlick's shape-only approximation should show";
-  for (const auto& e : fs::directory_iterator(dir.path))
-    EXPECT_EQ(e.path().filename().string().rfind(".specula-staging", 0), std::string::npos);
+  // The worst case is named in the summary; nothing hidden is left (staging, the raw difference).
+  EXPECT_NE(r.output.find("worst case: schlick at n = "), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+TEST_F(ProfileCli, QuietWritesNothingOnStderr) {
+  const fs::path err = dir / "stderr.txt";
+  const CommandResult r = specula_stderr_to(
+      err, "profile sphere:200 --n 8 --methods schlick --width 32 --height 18 --repeat 1 --quiet --out " +
+               q(dir / "profile"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << read_file(err);
+  EXPECT_EQ(read_file(err), "");
+  EXPECT_TRUE(fs::is_regular_file(dir / "profile" / "worst_error.png"));
 }
 
 // Ctrl-C (here SIGINT once the run has begun, with 40 exponents to render): exit 130 at the end
