@@ -9,6 +9,7 @@ packages=(
   libbenchmark-dev libgtest-dev libsleef-dev
   python3 python3-numpy python3-matplotlib
   qemu-user  # emulates a CPU without AVX2 for tests/test_cpu_guard.cpp
+  chromium   # opens report.html headless for tests/test_report_browser.cpp
 )
 
 missing=()

@@ -53,3 +53,8 @@ add_library(public_cosn_header_alone OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pub
 target_include_directories(public_cosn_header_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(public_cosn_header_alone PRIVATE GTest::gtest)
 target_compile_options(public_cosn_header_alone PRIVATE -Wall -Wextra)
+
+# report.html in headless Chromium (tests/test_report_browser.cpp): where the screenshot of the
+# page it checks is written, for a person to look at.
+target_compile_definitions(test_report_browser PRIVATE
+  SPECULA_REPORT_SCREENSHOT="${CMAKE_CURRENT_BINARY_DIR}/report-browser-screenshot.png")
