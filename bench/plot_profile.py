@@ -125,8 +125,8 @@ def worst_error(diff_png, method, n, top, out):
     step = max(1, int(math.ceil(top / MAX_STEPS)))
     # Bins: exactly 0, then [1, 1 + step), [1 + step, 1 + 2 step), ... up to top.
     bounds = [-0.5, 0.5] + [0.5 + step * k for k in range(1, int(math.ceil(top / step)) + 1)]
-    colours = ["black"] + [plt.get_cmap("inferno")(0.25 + 0.75 * k / max(1, len(bounds) - 3))
-                           for k in range(len(bounds) - 2)]
+    steps = len(bounds) - 2  # colours besides the one of 0, brightest at the top, none near black
+    colours = ["black"] + [plt.get_cmap("inferno")(0.4 + 0.6 * (k + 1) / steps) for k in range(steps)]
     cmap = ListedColormap(colours)
     cmap.set_over("white")
     aspect = height / width
@@ -136,8 +136,9 @@ def worst_error(diff_png, method, n, top, out):
     ax.set_xlabel("x, pixels")
     ax.set_ylabel("y, pixels")
     ax.set_title("Worst case: %s at n = %s against exact pow\n|%s - exact| per pixel, max over R, G, B "
-                 "(max %d levels; %d of %d pixels differ)"
-                 % (method, n, method, levels.max(), int(np.count_nonzero(levels)), levels.size),
+                 "(max %d level%s; %d of %d pixels differ)"
+                 % (method, n, method, levels.max(), "" if levels.max() == 1 else "s",
+                    int(np.count_nonzero(levels)), levels.size),
                  fontsize=10)
     bar = fig.colorbar(shown, ax=ax, extend="max" if levels.max() > bounds[-1] else "neither",
                        fraction=0.046, pad=0.03)

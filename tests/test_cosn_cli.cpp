@@ -145,5 +145,17 @@ TEST_F(CosnCli, BenchProgressIsOneLinePerExponentOffATerminalAndNoneWhenQuiet) {
   EXPECT_EQ(read_file(err), "");
 }
 
+// On a terminal (here a pseudo-terminal made by util-linux `script`), the bar is redrawn in place.
+TEST_F(CosnCli, BenchProgressRedrawsOneLineOnATerminal) {
+  if (run_command("command -v script").exit_code != 0)
+    GTEST_SKIP() << "util-linux 'script' is missing: no pseudo-terminal to run the program on";
+  const std::string command = shell_quote(cli_path()) + " cosn bench --methods schlick --n 8 --min-time 0.001 --csv " +
+                              q(dir / "b.csv");
+  const auto r = run_command("script -qec " + shell_quote(command) + " /dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\r\033[Kcosn bench ["), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("cosn bench: n = 8"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace specula::test

@@ -1,9 +1,10 @@
 // report.html in a real browser: headless Chromium opens the report of the smallest
 // `cosn report` run; every image on the page has loaded (naturalWidth > 0), the page raises no
 // error and logs nothing to the console, and a screenshot of it (1280 x 2000) is written to
-// SPECULA_REPORT_SCREENSHOT for a person to look at. The page's state is read back through
-// --dump-dom from a copy of the page with a small test-only script that writes the image check
-// and every error it catches into the DOM. Skips, saying so, when chromium is not installed
+// SPECULA_REPORT_SCREENSHOT for a person to look at. One browser run opens a copy of the page
+// with a small test-only script that writes the image check and every error it catches into the
+// DOM (at the end of the body, below the screenshot's window), and prints the DOM (--dump-dom)
+// and takes the screenshot. Skips, saying so, when chromium is not installed
 // ($SPECULA_CHROMIUM names another browser binary).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -108,7 +109,13 @@ TEST_F(ReportBrowser, EveryImageLoadsWithoutConsoleErrorsAndAScreenshotIsWritten
   ASSERT_NE(head, std::string::npos);
   std::ofstream(checked) << page.substr(0, head + 6) << kCheckScript << page.substr(head + 6);
   const fs::path dom = dir / "dom.html", log = dir / "chromium.log";
-  const CommandResult dump = browse(checked, "--virtual-time-budget=5000 --dump-dom", dom, log);
+  const fs::path shot = SPECULA_REPORT_SCREENSHOT;
+  std::error_code ec;
+  fs::remove(shot, ec);
+  const CommandResult dump = browse(checked,
+                                    "--virtual-time-budget=5000 --dump-dom --hide-scrollbars "
+                                    "--window-size=1280,2000 --screenshot=" + q(shot),
+                                    dom, log);
   ASSERT_EQ(dump.exit_code, 0) << read_file(log);
   const std::string state = read_file(dom);
   const size_t at = state.find("<pre id=\"specula-check\">");
@@ -130,16 +137,9 @@ TEST_F(ReportBrowser, EveryImageLoadsWithoutConsoleErrorsAndAScreenshotIsWritten
     EXPECT_TRUE(line.find(":CONSOLE") == std::string::npos && line.find("Uncaught") == std::string::npos)
         << line;
 
-  // The screenshot of the report as it is, for a person to look at.
-  const fs::path shot = SPECULA_REPORT_SCREENSHOT;
-  std::error_code ec;
-  fs::remove(shot, ec);
-  const CommandResult screenshot = browse(report / "report.html",
-                                          "--hide-scrollbars --window-size=1280,2000 --screenshot=" + q(shot),
-                                          dir / "screenshot.out", dir / "screenshot.log");
-  ASSERT_EQ(screenshot.exit_code, 0) << read_file(dir / "screenshot.log");
+  // The screenshot, for a person to look at.
   const auto size = read_png_size(shot);
-  ASSERT_TRUE(size) << shot << " is not a complete PNG\n" << read_file(dir / "screenshot.log");
+  ASSERT_TRUE(size) << shot << " is not a complete PNG\n" << read_file(log);
   EXPECT_EQ(size->width, 1280u);
   EXPECT_EQ(size->height, 2000u);
   std::printf("screenshot of report.html: %s\n", shot.c_str());
