@@ -168,7 +168,8 @@ void setup_cosn(CLI::App& app) {
                    "special-input table");
   sta->add_option("--methods", stability.methods, "Comma-separated method names, or all")->capture_default_str();
   sta->add_option("--csv", stability.csv, "Write the grid errors as CSV to FILE");
-  sta->add_option("--out", stability.out, "Write one heatmap chart per method into DIR (needs Python 3 with matplotlib)");
+  sta->add_option("--out", stability.out,
+                  "Write one heatmap chart per method into DIR (needs Python 3 with matplotlib)");
   sta->callback([] {
     const auto methods = cosn_cli::parse_methods(stability.methods);
     if (!stability.csv.empty()) check_output_path(stability.csv);

@@ -120,7 +120,8 @@ void run_stability(const std::vector<const cosn::Method*>& methods, const std::s
     if (!csv.empty()) {
       plot->run({csv, out_dir});
     } else {
-      const RemovedAtExit grid{std::filesystem::path(out_dir) / format(".cosn-stability-grid-%d.csv", ::getpid())};
+      const RemovedAtExit grid{std::filesystem::path(out_dir) /
+                               format(".cosn-stability-grid-%d.csv", ::getpid())};
       write_file_atomically(grid.path, table);
       plot->run({grid.path.string(), out_dir});
     }

@@ -130,13 +130,15 @@ TEST_F(CosnCli, StabilityChartsWithoutMatplotlibExitTwoBeforeAnyWork) {
 // Progress on stderr that is not a terminal: one line per n, no carriage return; --quiet: none.
 TEST_F(CosnCli, BenchProgressIsOneLinePerExponentOffATerminalAndNoneWhenQuiet) {
   const auto err = dir / "stderr.txt";
-  const std::string args = "cosn bench --methods schlick --n 8,1000 --min-time 0.001 --csv " + q(dir / "b.csv");
+  const std::string args =
+      "cosn bench --methods schlick --n 8,1000 --min-time 0.001 --csv " + q(dir / "b.csv");
   const auto r = specula_stderr_to(err, args);
   ASSERT_EQ(r.exit_code, 0) << r.output << read_file(err);
   const std::string progress = read_file(err);
   EXPECT_EQ(progress.find('\r'), std::string::npos) << progress;
   // Half the measurements are done when the second n begins.
-  const std::regex lines(R"(cosn bench: n = 8 \(0/(\d+) steps done\)\ncosn bench: n = 1000 \((\d+)/\1 steps done\)\n)");
+  const std::regex lines(R"(cosn bench: n = 8 \(0/(\d+) steps done\)\n)"
+                         R"(cosn bench: n = 1000 \((\d+)/\1 steps done\)\n)");
   std::smatch m;
   ASSERT_TRUE(std::regex_match(progress, m, lines)) << progress;
   EXPECT_EQ(2 * std::stoi(m[2]), std::stoi(m[1])) << progress;
@@ -149,8 +151,8 @@ TEST_F(CosnCli, BenchProgressIsOneLinePerExponentOffATerminalAndNoneWhenQuiet) {
 TEST_F(CosnCli, BenchProgressRedrawsOneLineOnATerminal) {
   if (run_command("command -v script").exit_code != 0)
     GTEST_SKIP() << "util-linux 'script' is missing: no pseudo-terminal to run the program on";
-  const std::string command = shell_quote(cli_path()) + " cosn bench --methods schlick --n 8 --min-time 0.001 --csv " +
-                              q(dir / "b.csv");
+  const std::string command = shell_quote(cli_path()) +
+                              " cosn bench --methods schlick --n 8 --min-time 0.001 --csv " + q(dir / "b.csv");
   const auto r = run_command("script -qec " + shell_quote(command) + " /dev/null");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("\r\033[Kcosn bench ["), std::string::npos) << r.output;

@@ -61,7 +61,8 @@ TEST_F(ProfileCli, WritesOneRowPerMethodAndExponentWithRealErrors) {
   EXPECT_GT(schlick_worst, 1) << "Schlick's shape-only approximation should show";
   // The worst case is named in the summary; nothing hidden is left (staging, the raw difference).
   EXPECT_NE(r.output.find("worst case: schlick at n = "), std::string::npos) << r.output;
-  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
 TEST_F(ProfileCli, QuietWritesNothingOnStderr) {

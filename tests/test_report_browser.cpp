@@ -55,8 +55,8 @@ window.addEventListener('load', function () {
   var lines = [];
   for (var i = 0; i < document.images.length; ++i) {
     var img = document.images[i];
-    lines.push(img.complete && img.naturalWidth > 0 ? 'loaded ' + img.naturalWidth + ' ' + img.getAttribute('src')
-                                                    : 'broken ' + img.getAttribute('src'));
+    var src = img.getAttribute('src');
+    lines.push(img.complete && img.naturalWidth > 0 ? 'loaded ' + img.naturalWidth + ' ' + src : 'broken ' + src);
   }
   var pre = document.createElement('pre');
   pre.id = 'specula-check';
