@@ -66,3 +66,8 @@ if(TARGET specula_cli)
            COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/test_installed_package.py
                    ${PROJECT_BINARY_DIR} $<TARGET_FILE:specula_cli>)
 endif()
+
+# report.html in headless Chromium (tests/test_report_browser.cpp): where the screenshot of the
+# page it checks is written, for a person to look at.
+target_compile_definitions(test_report_browser PRIVATE
+  SPECULA_REPORT_SCREENSHOT="${CMAKE_CURRENT_BINARY_DIR}/report-browser-screenshot.png")
