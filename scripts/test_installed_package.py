@@ -6,7 +6,8 @@
      the static library, and runs both programs of each
   3. compiles the README's embedding example (between <!-- embed-example:begin/end -->) with the
      flags `pkg-config --cflags --libs specula` gives, and runs it
-  4. checks: load_gltf's image equals `specula render` of the same file, pixel for pixel; each
+  4. checks that a program defining GLM_FORCE_DEPTH_ZERO_TO_ONE does not compile
+  5. checks: load_gltf's image equals `specula render` of the same file, pixel for pixel; each
      program's image is the same on the shared and the static library; the README example runs.
 
 Usage: test_installed_package.py BUILD_DIR SPECULA_CLI   (exit 0 on success; stdlib only)
@@ -132,6 +133,15 @@ def main(argv):
         readme_w, readme_h, readme_rgb = read_ppm(os.path.join(tmp, "default.ppm"))
         if (readme_w, readme_h) != (1280, 720) or max(readme_rgb) < 128:
             failures.append("the README example did not write a lit 1280x720 default.ppm")
+        # A GLM setting that would change a type's layout or the clip conventions is refused.
+        probe = os.path.join(tmp, "glm_force.cpp")
+        with open(probe, "w") as f:
+            f.write("#include <specula/specula.h>\n")
+        refused = subprocess.run(["c++", "-std=c++20", "-fsyntax-only", "-DGLM_FORCE_DEPTH_ZERO_TO_ONE",
+                                  probe, *[x for x in flags if x.startswith("-I")]],
+                                 capture_output=True, text=True)
+        if refused.returncode == 0 or "GLM_FORCE_DEPTH_ZERO_TO_ONE" not in refused.stderr:
+            failures.append("a program defining GLM_FORCE_DEPTH_ZERO_TO_ONE compiled against specula")
         for f in failures:
             print("FAILED:", f)
         if failures:

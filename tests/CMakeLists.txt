@@ -61,7 +61,9 @@ add_test(NAME ExportedSymbolsMatchTheCommittedList
 
 # The installed package used as an embedder would (scripts/test_installed_package.py): examples/
 # built against it (shared and static), the README's example compiled with pkg-config's flags.
-if(TARGET specula_cli)
+# Not in a sanitizer build: its library needs the sanitizer runtime, which an embedder's build
+# does not link.
+if(TARGET specula_cli AND NOT SPECULA_SANITIZE)
   add_test(NAME InstalledPackageBuildsTheExamplesAndTheReadmeExample
            COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/test_installed_package.py
                    ${PROJECT_BINARY_DIR} $<TARGET_FILE:specula_cli>)
