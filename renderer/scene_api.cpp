@@ -8,13 +8,14 @@
 #include "specula/scene.h"
 
 namespace specula {
+namespace {
 
-Result<LoadedScene> load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
+// import(warnings) -> Scene, with every exception an error value whose message starts with `file`.
+template <class Import>
+Result<LoadedScene> loaded_or_error(const std::filesystem::path& file, Import&& import) {
   try {
     LoadedScene loaded;
-    GltfImportOptions import_options;
-    import_options.scene = options.scene;
-    loaded.scene = import_gltf(file, import_options, loaded.warnings);
+    loaded.scene = import(loaded.warnings);
     return loaded;
   } catch (const SceneLoadError& e) {
     return Error{e.what()};
@@ -25,25 +26,29 @@ Result<LoadedScene> load_gltf(const std::filesystem::path& file, const GltfLoadO
   }
 }
 
+GltfImportOptions import_options(const GltfLoadOptions& options) {
+  GltfImportOptions o;
+  o.scene = options.scene;
+  return o;
+}
+
+}  // namespace
+
+Result<LoadedScene> load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
+  return loaded_or_error(file, [&](std::vector<std::string>& warnings) {
+    return import_gltf(file, import_options(options), warnings);
+  });
+}
+
 Result<LoadedScene> load_gltf(std::span<const std::byte> bytes, std::string_view name,
                               const std::filesystem::path& base_folder,
                               const GltfLoadOptions& options) {
   const std::filesystem::path file(name);
-  try {
-    LoadedScene loaded;
-    GltfImportOptions import_options;
-    import_options.scene = options.scene;
-    const std::span<const unsigned char> data(reinterpret_cast<const unsigned char*>(bytes.data()),
-                                              bytes.size());
-    loaded.scene = import_gltf(data, file, base_folder, import_options, loaded.warnings);
-    return loaded;
-  } catch (const SceneLoadError& e) {
-    return Error{e.what()};
-  } catch (const std::bad_alloc&) {
-    return Error{file.string() + ": out of memory"};
-  } catch (const std::exception& e) {
-    return Error{file.string() + ": " + e.what()};
-  }
+  const std::span<const unsigned char> data(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                            bytes.size());
+  return loaded_or_error(file, [&](std::vector<std::string>& warnings) {
+    return import_gltf(data, file, base_folder, import_options(options), warnings);
+  });
 }
 
 Result<Scene> builtin_scene(std::string_view name) {

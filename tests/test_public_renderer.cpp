@@ -287,6 +287,27 @@ TEST(PublicRenderer, CancelFromInsideTheFrameStopsIt) {
   EXPECT_TRUE(renderer.render(scene, {}, view).ok());  // the next frame is not cancelled
 }
 
+TEST(PublicRenderer, CancelFromAnotherThreadStopsABigFrame) {
+  const Scene scene = default_scene();
+  Renderer renderer(RendererOptions{1, {}});
+  constexpr int kSize = 4096;
+  std::vector<uint8_t> pixels(static_cast<std::size_t>(kSize) * kSize * 4);
+  const ImageView view{pixels.data(), kSize, kSize, kSize * 4, PixelFormat::rgba8_srgb};
+  std::atomic<bool> done{false};
+  Status result;
+  std::thread render([&] {
+    result = renderer.render(scene, {}, view);
+    done = true;
+  });
+  // cancel() acts only on a frame in progress: keep asking until the frame has returned.
+  while (!done) {
+    renderer.cancel();
+    std::this_thread::yield();
+  }
+  render.join();
+  EXPECT_EQ(result.error(), "cancelled");
+}
+
 TEST(PublicRenderer, TheCallersFloatingPointModeIsRestored) {
   const Scene scene = default_scene();
   Renderer renderer(RendererOptions{2, {}});
