@@ -31,7 +31,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # Flags every specula target gets: warnings, no contraction (fma is written explicitly, so results
-# do not depend on the optimiser; DESIGN.md determinism), and the lane ISA.
+# do not depend on the optimiser; docs/design.md determinism), and the lane ISA.
 add_library(specula_flags INTERFACE)
 target_compile_features(specula_flags INTERFACE cxx_std_20)
 target_compile_options(specula_flags INTERFACE -Wall -Wextra -ffp-contract=off)

@@ -1,6 +1,6 @@
 // `specula render [SCENE] -o FILE`: renders a built-in scene or a glTF file to PNG (8-bit sRGB)
 // or EXR (linear float) through raster/pipeline.h, and prints the file written and the time
-// split. Options follow DESIGN.md "Command line conventions".
+// split. Options follow docs/design.md "Command line conventions".
 #include <cstdio>
 #include <filesystem>
 #include <memory>

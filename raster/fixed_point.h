@@ -1,5 +1,5 @@
 // Integer helpers for the fixed-point rasterizer. C++ `/` truncates toward zero; span and row
-// bounds need floor division (DESIGN.md), so it is spelled out here once.
+// bounds need floor division (docs/design.md), so it is spelled out here once.
 #pragma once
 
 #include <cstdint>

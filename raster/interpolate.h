@@ -1,6 +1,6 @@
 // Perspective-correct attributes of eight samples from their triangles' planes (each lane may
 // come from a different triangle). Evaluated per sample from the plane equations, never stepped
-// (DESIGN.md determinism): a/w and 1/w are affine in screen space, a = (a/w) / (1/w).
+// (docs/design.md determinism): a/w and 1/w are affine in screen space, a = (a/w) / (1/w).
 // Derivatives: d(a)/dx = (d(a/w)/dx - a d(1/w)/dx) / (1/w), scaled from per sample to per pixel.
 // Source: M. Olano, T. Greer, "Triangle scan conversion using 2D homogeneous coordinates", 1997.
 #pragma once

@@ -1,5 +1,5 @@
 // Viewport transform and snapping: clip space -> screen space, each vertex snapped ONCE to 24.8
-// signed fixed point (8 sub-pixel bits) in sample units (DESIGN.md "Rasterization").
+// signed fixed point (8 sub-pixel bits) in sample units (docs/design.md "Rasterization").
 //
 // Screen space: origin at the top-left corner of the sample grid, +x right, +y DOWN (the y-flip
 // happens here), sample centres at (x + 1/2, y + 1/2). Reversed-Z depth = (w - z) / (2w): 1 at

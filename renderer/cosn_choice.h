@@ -1,4 +1,4 @@
-// The cos^n method of each material (DESIGN.md "cos^n methods"): a named method, or under "auto"
+// The cos^n method of each material (docs/design.md "cos^n methods"): a named method, or under "auto"
 // the cheapest method (by Method::nominal_ns) whose bound keeps every 8-bit sRGB level of the
 // image within FrameOptions::tolerance. Auto relies on each method's bound as the method states
 // it: certified (proved) or estimated (by dense sampling); MaterialChoice says which.

@@ -68,7 +68,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   const Clock::time_point start = Clock::now();
   validate_frame_options(scene, options);
   check_scene_indices(scene);
-  // Setup runs FTZ+DAZ like the render threads (DESIGN.md floating-point mode).
+  // Setup runs FTZ+DAZ like the render threads (docs/design.md floating-point mode).
   ScopedFlushDenormals ftz;
   const FrameCamera camera = frame_camera(scene, options);
 

@@ -1,7 +1,7 @@
 // A persistent pool of worker threads for one renderer: created once, reused frame after frame
 // (no thread created per frame). run(job) calls job(w) once for every worker w in [0, size()),
 // worker 0 being the calling thread, and returns when all have returned. Each worker thread runs
-// with FTZ+DAZ set (DESIGN.md floating-point mode) for its whole life; the caller's thread sets
+// with FTZ+DAZ set (docs/design.md floating-point mode) for its whole life; the caller's thread sets
 // them for the duration of its share and restores its own MXCSR on return.
 //
 // With an Executor (include/specula/renderer.h) the pool starts no thread: run() submits

@@ -1,4 +1,4 @@
-// The built-in scenes (DESIGN.md "The built-in scenes"), built in code so that a first render
+// The built-in scenes (docs/design.md "The built-in scenes"), built in code so that a first render
 // and the benchmarks need no files:
 //
 //   default           two rows of six spheres, n = 1, 8, 32, 128, 512, 1000 left to right, Phong

@@ -1,6 +1,6 @@
 // glTF 2.0 import (.gltf with external or data-URI buffers, and .glb) into the scene model.
 //
-// What a file becomes (the mapping, documented here once; README "glTF import" repeats it):
+// What a file becomes (the mapping, documented here once; docs/gltf.md repeats it):
 //
 // Geometry. The chosen scene's node tree is flattened: each node's world matrix is
 // parent * local, local = its `matrix`, or T * R * S. Every drawn primitive becomes one Mesh
@@ -19,7 +19,7 @@
 // Cameras (perspective and orthographic) are placed by their nodes, in traversal order; any
 // scale in the node's matrix is removed (the columns are normalised).
 //
-// Materials (DESIGN.md "Lights and materials"): pbrMetallicRoughness with base colour b,
+// Materials (docs/design.md "Lights and materials"): pbrMetallicRoughness with base colour b,
 // metallic m and roughness r becomes, for the Blinn model,
 //     kd = b * (1 - m),  ks = mix(0.04, b, m),  alpha = r^2,
 //     n_blinn = clamp(2 / alpha^2 - 2, 0, 10000)   (the Phong exponent of that lobe is n_blinn/4),

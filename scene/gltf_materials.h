@@ -1,6 +1,6 @@
 // Material mapping for the glTF importer: glTF materials (glTF 2.0 §3.9 "Materials":
 // pbrMetallicRoughness, emissive, alpha coverage, double-sided, the default material of §3.9.6)
-// become Blinn materials of the scene by the rule documented in gltf_import.h and DESIGN.md
+// become Blinn materials of the scene by the rule documented in gltf_import.h and docs/design.md
 // "Lights and materials". Each glTF material is converted once, on first use, in the order the
 // primitives use it.
 //

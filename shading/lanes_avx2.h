@@ -11,7 +11,7 @@
 //  - to_int truncates toward zero, to_int_nearest rounds half to even; out-of-range or NaN
 //    gives INT32_MIN (0x80000000) in both implementations.
 //  - rcp_nr / rsqrt_nr: hardware estimate + one Newton step, about 23 bits; NOT bit-identical
-//    across CPU vendors, so never on a path that reaches pixels (DESIGN.md determinism rule).
+//    across CPU vendors, so never on a path that reaches pixels (docs/design.md determinism rule).
 #pragma once
 
 #if !defined(__AVX2__) || !defined(__FMA__)
@@ -432,7 +432,7 @@ inline F8 to_float(D8 a) {
 
 // ---- floating-point mode ----
 // Sets flush-to-zero and denormals-are-zero for the current thread and restores the caller's
-// MXCSR on destruction (DESIGN.md: render threads run FTZ+DAZ).
+// MXCSR on destruction (docs/design.md: render threads run FTZ+DAZ).
 class ScopedFlushDenormals {
  public:
   explicit ScopedFlushDenormals(bool enable = true) : saved_(_mm_getcsr()) {

@@ -1,4 +1,4 @@
-// Phong and Blinn shading of eight samples at once (DESIGN.md "The shading model").
+// Phong and Blinn shading of eight samples at once (docs/design.md "The shading model").
 //
 // Source: Bui Tuong Phong, "Illumination for Computer Generated Pictures", CACM 18(6), 1975
 // (eq. 2, 4) and James F. Blinn, "Models of Light Reflection for Computer Synthesized Pictures",

@@ -24,12 +24,12 @@ struct ShadingLight {
   float cone_scale = 0.0f, cone_offset = 1.0f;
 };
 
-// `exposure` multiplies the light's contribution (DESIGN.md: not ambient, not emissive).
+// `exposure` multiplies the light's contribution (docs/design.md: not ambient, not emissive).
 ShadingLight prepare_light(const Light& light, float exposure);
 
 // Largest per-channel IP this light can deliver to a point at distance >= `min_distance` metres
 // (point/spot: radiance / d^2; directional: radiance). Infinite when min_distance is 0 for a
-// point or spot light. Used for the cos^n tolerance bound (DESIGN.md).
+// point or spot light. Used for the cos^n tolerance bound (docs/design.md).
 float max_irradiance(const ShadingLight& light, float min_distance);
 
 }  // namespace specula

@@ -39,7 +39,7 @@ struct MaterialOverrides {
   float shininess = 32.0f;
 };
 
-// The exponent the material is shaded with after overrides, clamped to [0, 10000] (DESIGN.md).
+// The exponent the material is shaded with after overrides, clamped to [0, 10000] (docs/design.md).
 float effective_shininess(const Material& m, const MaterialOverrides& o);
 ShadingModel effective_model(const Material& m, const MaterialOverrides& o);
 

@@ -1,4 +1,4 @@
-// The cosn contract (DESIGN.md, cosn.h) on special inputs, for every method: finite results in
+// The cosn contract (docs/design.md, cosn.h) on special inputs, for every method: finite results in
 // [0, 1]; 0 for x <= 0, -0 and NaN; 1 for x >= 1 and +inf when n > 0; results below 2^-24 are 0;
 // n clamped to [0, 10000], fractional n and n in [0, 1) included; IEEE and FTZ/DAZ modes.
 #include <gtest/gtest.h>

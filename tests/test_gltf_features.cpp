@@ -1,5 +1,5 @@
 // glTF import features on small files made in code (tests/test_gltf_builder.h), each checked
-// against values worked out by hand from the glTF 2.0 spec and DESIGN.md's material rule;
+// against values worked out by hand from the glTF 2.0 spec and docs/design.md's material rule;
 // the framing camera; the scene summary.
 #include "scene/framing_camera.h"
 #include "scene/gltf_import.h"

@@ -1,4 +1,4 @@
-// Import checks on the shared Khronos sample models (../shared/models): the counts in its README
+// Import checks on the shared Khronos sample models (the SPECULA_MODELS_DIR folder): the counts in its README
 // table (computed there by gltf_stats.py, independently of this importer) and the features each
 // model exercises. Skipped, with a message, when the models folder is absent.
 #include "scene/gltf_import.h"

@@ -1,4 +1,4 @@
-// Every glTF sample model in ../shared/models (skipped when the folder is absent): the exact
+// Every glTF sample model in the SPECULA_MODELS_DIR folder (skipped when it is absent): the exact
 // render is within one 8-bit level of the double reference (this covers double-sided materials,
 // negative scales, vertex colours, spot lights, orthographic cameras), and the --cosn auto
 // render is within one level of the exact one.

@@ -1,6 +1,6 @@
 // Whole images of the default scene against the double-precision reference renderer
 // (tests/support/reference_renderer.h): the exact cos^n method within one 8-bit level, every
-// approximate method within the level bound its certified error gives (DESIGN.md).
+// approximate method within the level bound its certified error gives (docs/design.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

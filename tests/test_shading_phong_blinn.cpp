@@ -274,7 +274,7 @@ TEST(PhongBlinn, FarFromTheOriginMatchesDoubleReference) {
 }
 
 TEST(PhongBlinn, EyeAtTheShadedPointMatchesDoubleReference) {
-  // V = 0 within the guard (|V|^2 <= 1e-20, DESIGN.md): Blinn's H is L, Phong's R·V is 0, and
+  // V = 0 within the guard (|V|^2 <= 1e-20, docs/design.md): Blinn's H is L, Phong's R·V is 0, and
   // a zero normal faces V = 0 (unlit).
   std::mt19937 rng(5);
   const std::vector<Light> lights = random_lights(rng);

@@ -1,5 +1,5 @@
 // The cos^n method library: fast approximations of x^n for the specular term, each measured
-// against exact pow (DESIGN.md "cos^n methods"). The internal interface, in lanes; embedders use
+// against exact pow (docs/design.md "cos^n methods"). The internal interface, in lanes; embedders use
 // include/specula/cosn.h, which states the contract every method keeps
 // (tests/test_cosn_contract.cpp) and defines MethodInfo, BoundKind and reference().
 //

@@ -1,5 +1,5 @@
 // The coverage oracle: a slow, triangle-at-a-time, scalar half-space rasterizer, written
-// independently of raster/'s fast path from the same rules (DESIGN.md "Rasterization"):
+// independently of raster/'s fast path from the same rules (docs/design.md "Rasterization"):
 // exact int64 edge functions of the 24.8 snapped vertices, sample centres at (x+1/2, y+1/2),
 // the top-left rule (Direct3D convention, in y-down screen space with the winding normalised).
 // It shares with the fast path only the definition of its input: clipping (raster/clip.h) and

@@ -1,4 +1,4 @@
-// The double-precision reference of the Phong/Blinn equations (DESIGN.md "The shading model"),
+// The double-precision reference of the Phong/Blinn equations (docs/design.md "The shading model"),
 // written from the scene-facing Light and Material, independently of shading/phong_blinn.h and
 // shading/shading_light.cpp: exact std::pow through cosn::reference, the same guards.
 #pragma once
