@@ -123,3 +123,24 @@ endif()
 if(SPECULA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# ---- the Python module (python/) ----------------------------------------------------------------
+# Built by default at top level when Python's development files and pybind11 (Debian's
+# python3-pybind11) are found. Debian's numpy, pytest and dask are installed for /usr/bin/python3,
+# so that is the interpreter unless Python3_EXECUTABLE names another (a python3 earlier on PATH,
+# such as pyenv's, would lack them).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(PROJECT_IS_TOP_LEVEL AND Python3_Development.Module_FOUND AND pybind11_FOUND)
+  set(_specula_python_default ON)
+else()
+  set(_specula_python_default OFF)
+endif()
+option(SPECULA_BUILD_PYTHON "Build the Python module specula (python/; needs pybind11)"
+       ${_specula_python_default})
+if(SPECULA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -8,6 +8,9 @@ packages=(
   libglm-dev libtinygltf-dev libopenimageio-dev libcli11-dev
   libbenchmark-dev libgtest-dev libsleef-dev
   python3 python3-numpy python3-matplotlib
+  python3-dev python3-pybind11  # the Python module specula (python/)
+  python3-pytest  # its tests, run by ctest
+  python3-dask python3-distributed  # python3 -m specula.batch, frames as Dask tasks
   qemu-user  # emulates a CPU without AVX2 for tests/test_cpu_guard.cpp
 )
 
