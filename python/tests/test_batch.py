@@ -3,8 +3,8 @@ while it renders, every frame still written and byte-identical to a local render
 failing alone, a rerun skipping what is complete, and a worker of another version refusing."""
 import faulthandler
 import json
-import logging
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -16,8 +16,8 @@ import pytest
 import specula
 from specula import png
 from specula.batch import run_batch, worker
+from specula.batch.local import start_local_cluster
 
-distributed = pytest.importorskip("distributed")  # python3-distributed (scripts/install-deps.sh)
 
 SLOW = "slow.png"  # the frame during which a worker is killed: about a second on one thread
 
@@ -67,7 +67,6 @@ def kill_the_worker_rendering(client, key_part, killed, stop):
 @pytest.fixture
 def models_or_none():
     path = os.environ.get("SPECULA_MODELS_DIR")
-    import pathlib
     return pathlib.Path(path) if path and (pathlib.Path(path) / "Duck").is_dir() else None
 
 
@@ -79,9 +78,7 @@ def test_batch_survives_a_killed_worker_and_resumes(tmp_path, models_or_none):
         manifest = tmp_path / "frames.jsonl"
         manifest.write_text("\n".join(lines) + "\n")
         out = tmp_path / "out"
-        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                           dashboard_address=None, silence_logs=logging.CRITICAL)
-        client = distributed.Client(cluster)
+        cluster, client = start_local_cluster(2)
         try:
             killed, stop = [], threading.Event()
             killer = threading.Thread(target=kill_the_worker_rendering,

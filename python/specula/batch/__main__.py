@@ -7,10 +7,10 @@ Prints progress on stderr and the failed frames, each with its error, at the end
 when every frame is complete, 1 when some failed, 2 for a usage error.
 """
 import argparse
-import logging
 import os
 import sys
 
+from .local import start_local_cluster
 from .run import run_batch
 
 
@@ -29,13 +29,11 @@ def main(argv=None):
     if args.workers < 1:
         parser.error(f"--workers {args.workers}: must be at least 1")
 
-    from distributed import Client, LocalCluster
     if args.scheduler:
+        from distributed import Client
         client, cluster = Client(args.scheduler), None
     else:
-        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
-        client = Client(cluster)
+        cluster, client = start_local_cluster(args.workers)
     try:
         result = run_batch(args.manifest, args.out, client)
     finally:

@@ -33,13 +33,12 @@ class BatchResult:
 
 
 def write_atomically(path, data):
-    """Writes `data` to a temporary name beside `path` and renames it over `path`."""
+    """Writes `data` to a temporary name beside `path` and renames it over `path`: an interrupted
+    batch leaves the old file or the new one, never a part (no fsync: a power loss may not)."""
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
     tmp = os.path.join(os.path.dirname(path), f".{os.path.basename(path)}.{os.getpid()}.tmp")
     with open(tmp, "wb") as f:
         f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
     os.replace(tmp, path)
 
 
@@ -144,6 +143,7 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
         frame, key = futures[future]
         path = os.path.join(out_dir, frame.out)
         try:
+            # Waits again when the worker that held the result died: the frame is recomputed.
             data = future.result()
             write_atomically(path, data)
             write_atomically(path + ".key", (key + "\n").encode("ascii"))
