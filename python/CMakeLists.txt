@@ -11,6 +11,9 @@ set(SPECULA_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/specula)
 set_target_properties(specula_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SPECULA_PYTHON_BUILD_DIR})
 target_link_libraries(specula_python_core PRIVATE specula::specula_static)
+# Only PyInit__core is exported: the static library's public symbols stay inside the module, so
+# it cannot clash with a libspecula.so that the same process loads.
+target_link_options(specula_python_core PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_options(specula_python_core PRIVATE -Wall -Wextra)
 
 # The package's Python files, copied beside the extension (configure_file re-runs CMake when one

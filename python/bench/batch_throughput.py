@@ -8,6 +8,8 @@ Renderer of 1 and of 2 threads; the batch on a LocalCluster of 1 and of 2 single
 workers (specula.batch.local; cluster start and a warm-up pass not counted, the client's
 file writes counted); and the overhead per
 task: the batch of tiny 8 x 8 frames on 1 worker, per frame, less the plain loop's time for them.
+A worker renders with the threads of the batch's rule (run.py): cores over all task slots, so
+one worker of one slot on a 2-core machine renders with 2 threads, two workers with 1 each.
 """
 import argparse
 import json
@@ -60,8 +62,8 @@ def main():
     n, size = args.frames, (args.width, args.height)
     rows = [("plain loop, 1 thread", plain_loop(args.scene, n, *size, 1)),
             ("plain loop, 2 threads", plain_loop(args.scene, n, *size, 2)),
-            ("batch, 1 worker x 1 thread", batch(args.scene, n, *size, 1)),
-            ("batch, 2 workers x 1 thread", batch(args.scene, n, *size, 2))]
+            ("batch, 1 worker x 1 slot", batch(args.scene, n, *size, 1)),
+            ("batch, 2 workers x 1 slot", batch(args.scene, n, *size, 2))]
     print(f"{n} frames of {args.scene} at {args.width}x{args.height}, rendered + PNG-encoded, "
           f"{os.cpu_count()} cores")
     for name, seconds in rows:

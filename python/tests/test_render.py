@@ -105,7 +105,7 @@ def test_gil_is_released_while_rendering():
 
     def render():
         window["start"] = time.perf_counter()
-        specula.render(scene, width=1280, height=720, threads=1, ssaa=2)
+        specula.render(scene, width=1920, height=1080, threads=1, ssaa=4)
         window["end"] = time.perf_counter()
 
     thread = threading.Thread(target=render)

@@ -24,6 +24,9 @@ from . import manifest as manifest_file
 from .worker import render_frame
 
 
+_ATTEMPTS = 3  # submissions of a frame whose task or result is lost with its worker
+
+
 @dataclasses.dataclass
 class BatchResult:
     rendered: list = dataclasses.field(default_factory=list)  # out names written this run
@@ -92,7 +95,10 @@ class _Progress:
 
 def run_batch(manifest, out_dir, client, progress=sys.stderr):
     """Renders every frame of `manifest` not yet complete in `out_dir` on `client`'s cluster."""
+    from concurrent.futures import CancelledError
+
     from distributed import as_completed
+    from distributed.scheduler import KilledWorker
 
     start = time.perf_counter()
     result = BatchResult()
@@ -131,24 +137,38 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
                                                  broadcast=True, hash=False)[
                                                      f"specula-scene-{scene_hash}"]
     host_threads = threads_by_host(client) if todo else {}
-    futures = {}
-    for index, (frame, scene_hash, payload, key) in enumerate(todo):
-        future = client.submit(
+
+    def submit(index, frame, scene_hash, payload, key, attempt):
+        return client.submit(
             render_frame, version, scene_hash, frame.scene if payload is None else None,
             shipped.get(scene_hash), frame.scene_index, frame.options, frame.threads,
-            host_threads, key=f"specula-frame-{frame.out}-{key[:16]}", priority=-index,
-            pure=False)
-        futures[future] = (frame, key)
-    for future in as_completed(futures):
-        frame, key = futures[future]
+            host_threads, key=f"specula-frame-{frame.out}-{key[:16]}-{attempt}",
+            priority=-index, pure=False)
+
+    futures = {}  # future -> (index, frame, scene hash, payload, key, attempt)
+    for index, (frame, scene_hash, payload, key) in enumerate(todo):
+        futures[submit(index, frame, scene_hash, payload, key, 0)] = (
+            index, frame, scene_hash, payload, key, 0)
+    pending = as_completed(list(futures))
+    for future in pending:
+        index, frame, scene_hash, payload, key, attempt = futures.pop(future)
         path = os.path.join(out_dir, frame.out)
         try:
-            # Waits again when the worker that held the result died: the frame is recomputed.
             data = future.result()
             write_atomically(path, data)
             write_atomically(path + ".key", (key + "\n").encode("ascii"))
             result.rendered.append(frame.out)
             progress_line.update(True)
+        except (CancelledError, KilledWorker) as e:
+            # Lost with a worker (its result, or the task itself too often), not the frame's
+            # fault: submitted again, a bounded number of times.
+            if attempt + 1 < _ATTEMPTS:
+                again = submit(index, frame, scene_hash, payload, key, attempt + 1)
+                futures[again] = (index, frame, scene_hash, payload, key, attempt + 1)
+                pending.add(again)
+            else:
+                result.failed.append((frame.line, frame.out, f"{type(e).__name__}: {e}"))
+                progress_line.update(False)
         except Exception as e:  # a frame's error is reported with it; the others go on
             message = str(e) if isinstance(e, specula.Error) else f"{type(e).__name__}: {e}"
             result.failed.append((frame.line, frame.out, message))
