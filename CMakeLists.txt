@@ -16,6 +16,7 @@ option(SPECULA_BUILD_TESTS "Build the GoogleTest suite (run by ctest)" ON)
 option(SPECULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(SPECULA_BUILD_APPS "Build the specula command line (needs OpenImageIO, CLI11)" ON)
 set(SPECULA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(SPECULA_WARNINGS_AS_ERRORS "Build specula's own targets with -Werror" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,7 +30,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Flags every specula target gets: warnings, no contraction (fma is written explicitly, so results
 # do not depend on the optimiser; DESIGN.md determinism), and the lane ISA.
 add_library(specula_flags INTERFACE)
-target_compile_options(specula_flags INTERFACE -Wall -Wextra -ffp-contract=off)
+target_compile_options(specula_flags INTERFACE -Wall -Wextra -Wshadow -ffp-contract=off)
+if(SPECULA_WARNINGS_AS_ERRORS)
+  target_compile_options(specula_flags INTERFACE -Werror)
+endif()
 if(SPECULA_SIMD STREQUAL "avx2")
   target_compile_options(specula_flags INTERFACE -mavx2 -mfma)
   target_compile_definitions(specula_flags INTERFACE SPECULA_SIMD_AVX2=1)
@@ -62,6 +66,13 @@ target_link_libraries(specula PUBLIC glm::glm Threads::Threads
 # The CPU check must run on CPUs without AVX: compile it for the baseline ISA.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shading/cpu_support.cpp
                             PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
+# The rasterizer and the shaders convert between fixed point, int and float on purpose: there every
+# narrowing conversion is written out as a cast. Sign conversions are not checked: they are the
+# int tile, row and lane indices into std::vector and arrays, all non-negative by construction.
+file(GLOB_RECURSE SPECULA_CONVERSION_CHECKED_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/raster/*.cpp ${PROJECT_SOURCE_DIR}/shading/*.cpp)
+set_property(SOURCE ${SPECULA_CONVERSION_CHECKED_SOURCES} APPEND
+             PROPERTY COMPILE_OPTIONS -Wconversion -Wno-sign-conversion)
 
 # Internal targets (apps, tests, bench) see the source tree and the same flags.
 add_library(specula_internal INTERFACE)

@@ -102,7 +102,7 @@ template <RasterWrites kWrites>
         for (int b = 0; b < blocks; ++b) e[b][k] = e_lanes + I8(8 * b * edge_a[j]);
       }
       e[blocks - 1][0] = select(last_in, e[blocks - 1][0], I8(-(1 << 30)));
-      for (int b = 0; b < blocks; ++b) dx[b] = dx_first + F8(8.0f * b);  // exact, as stepping by 8
+      for (int b = 0; b < blocks; ++b) dx[b] = dx_first + F8(8.0f * static_cast<float>(b));  // exact, as stepping by 8
       F8 dy = dy_first;
       int i = (y_first - ty0) * kTileSize + (x_first - tx0);
       for (int y = y_first; y < y_last; ++y, i += kTileSize, dy += F8(1.0f)) {

@@ -19,13 +19,39 @@ target_compile_definitions(specula_test_support PUBLIC
   SPECULA_MODELS_DIR="${SPECULA_MODELS_DIR}"
   $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
 
+# ctest labels, chosen per test executable, for `ctest -L` / `-LE`: each test is `fast` or `slow`
+# (one of its cases takes more than about 5 s in Release on the 2-core build VM), plus `threads`
+# when it runs several threads and `models` when it reads the shared sample models.
+set(SPECULA_SLOW_TESTS test_cosn_accuracy test_cosn_cli test_cosn_contract test_cosn_fit_script
+                       test_cosn_report_cli test_profile_cli test_render_cli)
+set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli)
+set(SPECULA_MODELS_TESTS test_cosn_auto test_gltf_cli test_gltf_models test_gltf_render
+                         test_render_models)
+
 # One executable per tests/test_*.cpp, each test case registered with ctest.
 file(GLOB SPECULA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${SPECULA_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
+  if(name IN_LIST SPECULA_SLOW_TESTS)
+    set(labels slow)
+  else()
+    set(labels fast)
+  endif()
+  if(name IN_LIST SPECULA_THREADS_TESTS)
+    list(APPEND labels threads)
+  endif()
+  if(name IN_LIST SPECULA_MODELS_TESTS)
+    list(APPEND labels models)
+  endif()
+  # The labels are set by a script ctest runs after the discovered tests' own, on the list
+  # discovery leaves in ${name}_TESTS: gtest_discover_tests's PROPERTIES would split a list value.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_script}
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endforeach()
 
 # Comments state contracts and reasons, never history (scripts/check_comments.py), and the
@@ -34,6 +60,7 @@ add_test(NAME CommentsStateContracts
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py)
 add_test(NAME CommentsCheckerSelfTest
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
+set_tests_properties(CommentsStateContracts CommentsCheckerSelfTest PROPERTIES LABELS fast)
 
 # The committed cos^n accuracy table (`specula cosn accuracy --csv`), checked by
 # test_cosn_accuracy; the README's table must be what scripts/cosn_tables.py writes from it.
@@ -45,6 +72,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME CosnTables.ReadmeTableIsGeneratedFromTheCommittedCsv
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cosn_tables.py --check
                    --csv ${SPECULA_COSN_ACCURACY_CSV} --readme ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(CosnTables.ReadmeTableIsGeneratedFromTheCommittedCsv PROPERTIES LABELS fast)
 endif()
 
 # The public cos^n test compiled once more with only include/ (and GoogleTest) on the include

@@ -107,8 +107,7 @@ TEST(CosnAuto, MaterialsWithoutSpecularSkipTheWholeHighlightAtNoError) {
 TEST(CosnAuto, EverySharedModelStaysWithinOneLevelOfExact) {
   SPECULA_REQUIRE_MODELS();
   int models = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::models_dir())) {
-    const auto& p = entry.path();
+  for (const std::filesystem::path& p : test::model_files()) {
     if (p.extension() != ".gltf" || p.parent_path().filename() != "glTF") continue;
     std::vector<std::string> warnings;
     const Scene scene = import_gltf(p, GltfImportOptions{}, warnings);

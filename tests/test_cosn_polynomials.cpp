@@ -1,13 +1,10 @@
 // The component bounds the certified exp2-poly bounds are built from: the float evaluation of
 // each log2 polynomial over EVERY float of its reduced range [sqrt(1/2), sqrt(2)), and of each
 // exp2 polynomial on a dense grid of [-1/2, 1/2], stay within the script's exact-arithmetic
-// error plus the 2u slack (detail::kPolySlack) the bounds add. And the script reproduces the header.
+// error plus the 2u slack (detail::kPolySlack) the bounds add.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <string>
 #include <vector>
 
 #include "shading/cosn/cosn_coefficients.h"
@@ -103,16 +100,6 @@ TEST(CosnPolynomials, Log2OfSubnormalsAndPowersOfTwoIsExactInTheExponent) {
     const float x = std::ldexp(1.0f, e);
     EXPECT_NEAR(detail::log2_poly(F8(x), k::kLog2Q7)[0], e, 1e-4) << "x = 2^" << e;
   }
-}
-
-TEST(CosnPolynomials, FitScriptReproducesTheCommittedCoefficients) {
-  const std::string python = "/usr/bin/python3";
-  if (std::system((python + " -c 'import numpy' 2>/dev/null").c_str()) != 0)
-    GTEST_SKIP() << "Debian python3 with numpy not found";
-  // This file is tests/test_cosn_polynomials.cpp (CMake compiles it by absolute path).
-  const auto root = std::filesystem::path(__FILE__).parent_path().parent_path();
-  const std::string script = (root / "scripts" / "fit_cosn.py").string();
-  EXPECT_EQ(std::system((python + " " + script + " --check").c_str()), 0);
 }
 
 }  // namespace

@@ -52,16 +52,14 @@ int count_containing(const std::vector<std::string>& lines, const std::string& w
 TEST(GltfModels, EveryModelLoadsWithConsistentMeshes) {
   SPECULA_REQUIRE_MODELS();
   int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::models_dir())) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".gltf" && ext != ".glb") continue;
+  for (const std::filesystem::path& file : test::model_files()) {
     // The 1M-triangle stress model has its own test below (and the benchmark).
-    if (entry.path().filename() == "MetalRoughSpheresNoTextures.gltf") continue;
+    if (file.filename() == "MetalRoughSpheresNoTextures.gltf") continue;
     ++files;
-    SCOPED_TRACE(entry.path().string());
+    SCOPED_TRACE(file.string());
     std::vector<std::string> warnings;
     Scene s;
-    ASSERT_NO_THROW(s = import_gltf(entry.path(), {}, warnings));
+    ASSERT_NO_THROW(s = import_gltf(file, {}, warnings));
     EXPECT_GT(triangle_count(s), 0u);
     EXPECT_FALSE(s.lights.empty());  // the file's lights or the default rig
     EXPECT_TRUE(std::isfinite(s.exposure) && s.exposure > 0.0f);

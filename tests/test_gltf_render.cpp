@@ -96,13 +96,11 @@ glm::ivec2 pixel_of(float x, float y, float cx, float cy, float pixels_per_unit 
 TEST(GltfRender, EveryModelRendersDeterministicallyWithoutNan) {
   SPECULA_REQUIRE_MODELS();
   int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::models_dir())) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".gltf" && ext != ".glb") continue;
+  for (const std::filesystem::path& file : test::model_files()) {
     ++files;
-    SCOPED_TRACE(entry.path().string());
+    SCOPED_TRACE(file.string());
     std::vector<std::string> warnings;
-    const Scene scene = import_gltf(entry.path(), {}, warnings);
+    const Scene scene = import_gltf(file, {}, warnings);
     // The 1M-triangle stress model renders once (2 threads against the 1-thread run of every
     // other model): twice would double the suite's time under the sanitizers for no new case.
     const bool stress = triangle_count(scene) > 500000;

@@ -63,8 +63,8 @@ inline F8 PowFloatKernel::operator()(F8 x) const {
   // e^g = sum g^j / j!, j <= 10, Estrin's scheme.
   const D8 g2 = g * g, g4 = g2 * g2, g8 = g4 * g4;
   auto c = [](int j) {
-    double f = 1.0;
-    for (int k = 2; k <= j; ++k) f *= k;
+    double f = 1.0;  // j!
+    for (int factor = 2; factor <= j; ++factor) f *= factor;
     return D8(1.0 / f);
   };
   const D8 b01 = fma(g, c(1), c(0)), b23 = fma(g, c(3), c(2)), b45 = fma(g, c(5), c(4));

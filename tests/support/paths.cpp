@@ -1,5 +1,6 @@
 #include "tests/support/paths.h"
 
+#include <algorithm>
 #include <system_error>
 
 namespace specula::test {
@@ -28,6 +29,17 @@ std::string models_missing_message() {
 }
 
 std::filesystem::path model_path(const std::string& relative) { return models_dir() / relative; }
+
+std::vector<std::filesystem::path> model_files() {
+  std::vector<std::filesystem::path> files;
+  if (!models_available()) return files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(models_dir())) {
+    const std::filesystem::path ext = entry.path().extension();
+    if (ext == ".gltf" || ext == ".glb") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 std::string cli_path() {
 #ifdef SPECULA_CLI_PATH

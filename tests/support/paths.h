@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace specula::test {
 
@@ -20,6 +21,9 @@ std::string models_missing_message();
 
 // Path of a model file below models_dir(), e.g. "Box/glTF/Box.gltf".
 std::filesystem::path model_path(const std::string& relative);
+
+// Every .gltf and .glb file below models_dir(), sorted by path (empty when there is none).
+std::vector<std::filesystem::path> model_files();
 
 // Path of the built `specula` program ("" when the apps are not built).
 std::string cli_path();
