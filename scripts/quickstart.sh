@@ -25,11 +25,15 @@ case "${1:-}" in
     echo "$root/out/default.png"
     ;;
   test)
-    configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=avx2
+    configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=avx2 \
+      -DSPECULA_WARNINGS_AS_ERRORS=ON
     ctest --test-dir build-release --output-on-failure -j "$jobs"
     configure_and_build build-scalar -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=scalar \
       -DSPECULA_BUILD_BENCH=OFF
     ctest --test-dir build-scalar --output-on-failure -j "$jobs"
+    # No SPECULA_WARNINGS_AS_ERRORS here: in code the sanitizers instrument GCC 12 reports false
+    # positives (-Wmaybe-uninitialized inside std::function, -Wmismatched-new-delete on a test's
+    # malloc-based operator new) that the Release build does not.
     configure_and_build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECULA_SIMD=avx2 \
       -DSPECULA_BUILD_BENCH=OFF -DSPECULA_SANITIZE=address,undefined
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
