@@ -19,6 +19,7 @@ option(SPECULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" ${PRO
 option(SPECULA_BUILD_APPS "Build the specula command line (needs OpenImageIO, CLI11)" ${PROJECT_IS_TOP_LEVEL})
 option(SPECULA_INSTALL "Install the library, its headers and CMake/pkg-config files" ON)
 set(SPECULA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(SPECULA_WARNINGS_AS_ERRORS "Build specula's own targets with -Werror" OFF)
 
 # The default build type is a cache setting, so only the top-level project may choose it; the
 # variables below are scoped to specula's directories and do not reach a parent project.
@@ -34,7 +35,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # do not depend on the optimiser; docs/design.md determinism), and the lane ISA.
 add_library(specula_flags INTERFACE)
 target_compile_features(specula_flags INTERFACE cxx_std_20)
-target_compile_options(specula_flags INTERFACE -Wall -Wextra -ffp-contract=off)
+target_compile_options(specula_flags INTERFACE -Wall -Wextra -Wshadow -ffp-contract=off)
+if(SPECULA_WARNINGS_AS_ERRORS)
+  target_compile_options(specula_flags INTERFACE -Werror)
+endif()
 if(SPECULA_SIMD STREQUAL "avx2")
   target_compile_options(specula_flags INTERFACE -mavx2 -mfma)
   target_compile_definitions(specula_flags INTERFACE SPECULA_SIMD_AVX2=1)
@@ -70,6 +74,13 @@ target_link_libraries(specula_objects PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF
 # The CPU check must run on CPUs without AVX: compile it for the baseline ISA.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shading/cpu_support.cpp
                             PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
+# The rasterizer and the shaders convert between fixed point, int and float on purpose: there every
+# narrowing conversion is written out as a cast. Sign conversions are not checked: they are the
+# int tile, row and lane indices into std::vector and arrays, all non-negative by construction.
+file(GLOB_RECURSE SPECULA_CONVERSION_CHECKED_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/raster/*.cpp ${PROJECT_SOURCE_DIR}/shading/*.cpp)
+set_property(SOURCE ${SPECULA_CONVERSION_CHECKED_SOURCES} APPEND
+             PROPERTY COMPILE_OPTIONS -Wconversion -Wno-sign-conversion)
 
 # SONAME policy: while the major version is 0, every minor version may change the ABI, so the
 # soname carries both (libspecula.so.0.1); from 1.0 on, only a major version breaks it
