@@ -19,6 +19,15 @@ option(SPECULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" ${PRO
 option(SPECULA_BUILD_APPS "Build the specula command line (needs OpenImageIO, CLI11)" ${PROJECT_IS_TOP_LEVEL})
 option(SPECULA_INSTALL "Install the library, its headers and CMake/pkg-config files" ON)
 set(SPECULA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# The Khronos glTF sample models that tests and bench_gltf_import read (the tests that need them
+# skip, saying how to get them, when the folder is absent or empty).
+if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/models")
+  set(_specula_default_models_dir "${PROJECT_SOURCE_DIR}/../shared/models")
+else()
+  set(_specula_default_models_dir "")
+endif()
+set(SPECULA_MODELS_DIR "${_specula_default_models_dir}" CACHE PATH
+    "Folder of the Khronos glTF sample models (<Model>/glTF/<Model>.gltf); empty: tests that need them skip")
 option(SPECULA_WARNINGS_AS_ERRORS "Build specula's own targets with -Werror" OFF)
 
 # The default build type is a cache setting, so only the top-level project may choose it; the

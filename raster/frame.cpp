@@ -46,6 +46,12 @@ TileWorker::TileWorker(TileWorker&&) noexcept = default;
 TileWorker& TileWorker::operator=(TileWorker&&) noexcept = default;
 const FrameStats& TileWorker::stats() const { return state_->stats; }
 void TileWorker::reset_stats() { state_->stats = FrameStats{}; }
+void TileWorker::reserve_for(const Frame& frame) {
+  // tile_shade.cpp: seven lists of kTileSamples + 8 entries, and per tile one group per draw.
+  state_->visible.reserve(7 * (kTileSamples + 8));
+  state_->group_count.reserve(frame.num_draws() + 1);
+  state_->group_fill.reserve(frame.num_draws());
+}
 
 Frame::Frame(const FrameDesc& desc) : state_(std::make_unique<State>()) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("raster frame: " + what); };
@@ -88,6 +94,7 @@ void Frame::reset() {
 }
 int Frame::tiles_x() const { return state_->tiles_x; }
 int Frame::tiles_y() const { return state_->tiles_y; }
+std::size_t Frame::num_draws() const { return state_->draws.size(); }
 const FrameStats& Frame::stats() const { return state_->stats; }
 void Frame::merge_stats(const FrameStats& worker_stats) { state_->stats += worker_stats; }
 

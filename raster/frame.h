@@ -123,6 +123,9 @@ class TileWorker {
   TileWorker& operator=(TileWorker&&) noexcept;
   const FrameStats& stats() const;  // raster/shade/resolve times and sample counters so far
   void reset_stats();
+  // Sizes the per-tile scratch for any tile of `frame`, so that rendering its tiles allocates
+  // nothing, whichever tiles this worker gets.
+  void reserve_for(const Frame& frame);
   struct State;
 
  private:
@@ -175,6 +178,7 @@ class Frame {
 
   int tiles_x() const;
   int tiles_y() const;
+  std::size_t num_draws() const;  // draws prepared
   int num_tiles() const { return tiles_x() * tiles_y(); }
 
   // Stages 2-4 for tiles [first, last) in row-major tile order, into target. Thread safe for

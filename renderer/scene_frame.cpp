@@ -157,7 +157,10 @@ DrawResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, Tile
   const int last = std::max(first, end_tile_row * frame.tiles_x());
   std::vector<raster::TileWorker>& tile_workers = workers_->tiles;
   if (static_cast<int>(tile_workers.size()) < pool.size()) tile_workers.resize(pool.size());
-  for (raster::TileWorker& w : tile_workers) w.reset_stats();
+  for (raster::TileWorker& w : tile_workers) {
+    w.reset_stats();
+    w.reserve_for(frame);
+  }
   // Tiles are independent (per-tile state only), so the bytes do not depend on which worker
   // takes which tile.
   std::atomic<int> next{first};

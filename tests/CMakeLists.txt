@@ -6,15 +6,6 @@ file(GLOB SPECULA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sup
 add_library(specula_test_support STATIC ${SPECULA_TEST_SUPPORT})
 target_link_libraries(specula_test_support PUBLIC specula_internal GTest::gtest)
 target_include_directories(specula_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-# The Khronos glTF sample models (tests that read them skip, saying how to get them, when the
-# folder is absent or empty). bench/CMakeLists.txt declares the same cache variable.
-if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/models")
-  set(SPECULA_DEFAULT_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models")
-else()
-  set(SPECULA_DEFAULT_MODELS_DIR "")
-endif()
-set(SPECULA_MODELS_DIR "${SPECULA_DEFAULT_MODELS_DIR}" CACHE PATH
-    "Folder of the Khronos glTF sample models (<Model>/glTF/<Model>.gltf); empty: tests that need them skip")
 target_compile_definitions(specula_test_support PUBLIC
   SPECULA_MODELS_DIR="${SPECULA_MODELS_DIR}"
   $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
