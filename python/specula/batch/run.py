@@ -130,12 +130,15 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
     progress_line = _Progress(progress, len(todo) + len(result.failed))
     progress_line.failed = len(result.failed)
     progress_line.show()
-    shipped = {}  # scene hash -> future of its payload, scattered once
+    shipped = {}  # scene hash -> future of its payload, scattered once (again if it is lost)
+
+    def ship(scene_hash, payload, generation):
+        name = f"specula-scene-{scene_hash}-{generation}"
+        shipped[scene_hash] = client.scatter({name: payload}, broadcast=True, hash=False)[name]
+
     for _, scene_hash, payload, _ in todo:
         if payload is not None and scene_hash not in shipped:
-            shipped[scene_hash] = client.scatter({f"specula-scene-{scene_hash}": payload},
-                                                 broadcast=True, hash=False)[
-                                                     f"specula-scene-{scene_hash}"]
+            ship(scene_hash, payload, 0)
     host_threads = threads_by_host(client) if todo else {}
 
     def submit(index, frame, scene_hash, payload, key, attempt):
@@ -163,6 +166,10 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
             # Lost with a worker (its result, or the task itself too often), not the frame's
             # fault: submitted again, a bounded number of times.
             if attempt + 1 < _ATTEMPTS:
+                # A scene scattered to a worker that died may be lost with it: the frames that
+                # need it would be cancelled again, so it is shipped anew first.
+                if payload is not None and shipped[scene_hash].status != "finished":
+                    ship(scene_hash, payload, attempt + 1)
                 again = submit(index, frame, scene_hash, payload, key, attempt + 1)
                 futures[again] = (index, frame, scene_hash, payload, key, attempt + 1)
                 pending.add(again)
