@@ -12,6 +12,9 @@
 
 Usage: test_installed_package.py BUILD_DIR SPECULA_CLI   (exit 0 on success; stdlib only)
 """
+import base64
+import json
+import math
 import os
 import struct
 import subprocess
@@ -78,6 +81,62 @@ def read_png_rgb(path):
     return width, height, bytes(out)
 
 
+def write_sphere_on_floor(path):
+    """A small glTF built here: a smooth UV sphere (24 x 12) above a floor quad, a point light and a
+    camera, buffers as a data URI (the test needs no model folder)."""
+    positions, normals, indices = [], [], []
+    segments, rings = 24, 12
+    for r in range(rings + 1):
+        for s in range(segments + 1):
+            theta, phi = math.pi * r / rings, 2 * math.pi * s / segments
+            n = (math.sin(theta) * math.cos(phi), math.cos(theta), math.sin(theta) * math.sin(phi))
+            positions.append((n[0], n[1] + 1.0, n[2]))
+            normals.append(n)
+    for r in range(rings):
+        for s in range(segments):
+            a = r * (segments + 1) + s
+            b = a + segments + 1
+            indices += [a, a + 1, b, a + 1, b + 1, b]
+    base = len(positions)
+    for x, z in [(-3, -3), (3, -3), (3, 3), (-3, 3)]:
+        positions.append((x, 0.0, z))
+        normals.append((0.0, 1.0, 0.0))
+    indices += [base, base + 3, base + 2, base, base + 2, base + 1]
+    pos = b"".join(struct.pack("<3f", *p) for p in positions)
+    nrm = b"".join(struct.pack("<3f", *n) for n in normals)
+    idx = b"".join(struct.pack("<I", i) for i in indices)
+    data = pos + nrm + idx
+    gltf = {
+        "asset": {"version": "2.0"},
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [
+            {"type": "point", "color": [1, 0.95, 0.9], "intensity": 60}]}},
+        "scene": 0, "scenes": [{"nodes": [0, 1, 2]}],
+        "nodes": [{"mesh": 0},
+                  {"camera": 0, "translation": [0, 2.2, 6], "rotation": [-0.17364818, 0, 0, 0.98480775]},
+                  {"translation": [3, 5, 4], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+        "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2,
+                                    "material": 0}]}],
+        "materials": [{"name": "glossy red", "pbrMetallicRoughness": {
+            "baseColorFactor": [0.8, 0.1, 0.1, 1], "metallicFactor": 0.0, "roughnessFactor": 0.35}}],
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(pos), "byteLength": len(nrm), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(pos) + len(nrm), "byteLength": len(idx),
+                         "target": 34963}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
+             "min": [min(p[i] for p in positions) for i in range(3)],
+             "max": [max(p[i] for p in positions) for i in range(3)]},
+            {"bufferView": 1, "componentType": 5126, "count": len(normals), "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5125, "count": len(indices), "type": "SCALAR"}],
+    }
+    with open(path, "w") as f:
+        json.dump(gltf, f)
+
+
 def readme_example():
     with open(os.path.join(ROOT, "README.md")) as f:
         text = f.read()
@@ -95,7 +154,8 @@ def main(argv):
     with tempfile.TemporaryDirectory(prefix="specula-install-") as tmp:
         prefix = os.path.join(tmp, "prefix")
         run("cmake", "--install", build, "--prefix", prefix)
-        scene_file = os.path.join(ROOT, "examples", "data", "sphere_on_floor.gltf")
+        scene_file = os.path.join(tmp, "sphere_on_floor.gltf")
+        write_sphere_on_floor(scene_file)
         width, height = 480, 320
         images = {}
         for kind in ("shared", "static"):
