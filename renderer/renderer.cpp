@@ -195,17 +195,18 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
         drawn.stats += part.stats;
         drawn.wall_seconds += part.wall_seconds;
         drawn.cancelled = part.cancelled;
-        for (int y = std::max(row0, vp.y); y < std::min(row0 + band_rows, end_y); ++y)
+        for (int y = std::max(row0, vp.y); y < std::min(row0 + band_rows, end_y); ++y) {
           std::memcpy(static_cast<unsigned char*>(view.pixels) +
                           static_cast<std::size_t>(y - vp.y) * view.row_stride_bytes,
                       st.band.data() + static_cast<std::size_t>(y - row0) * band_stride +
                           static_cast<std::size_t>(vp.x) * pixel_bytes,
                       static_cast<std::size_t>(view.width) * pixel_bytes);
-        for (int y = std::max(row0, vp.y); depth && y < std::min(row0 + band_rows, end_y); ++y)
-          std::memcpy(reinterpret_cast<unsigned char*>(depth->depth) +
-                          static_cast<std::size_t>(y - vp.y) * depth->row_stride_bytes,
-                      &st.band_depth[static_cast<std::size_t>(y - row0) * width + vp.x],
-                      static_cast<std::size_t>(view.width) * sizeof(float));
+          if (depth)
+            std::memcpy(reinterpret_cast<unsigned char*>(depth->depth) +
+                            static_cast<std::size_t>(y - vp.y) * depth->row_stride_bytes,
+                        &st.band_depth[static_cast<std::size_t>(y - row0) * width + vp.x],
+                        static_cast<std::size_t>(view.width) * sizeof(float));
+        }
       }
     }
     if (drawn.cancelled) return Error{"cancelled"};
