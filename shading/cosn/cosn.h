@@ -9,6 +9,11 @@
 // `Prepared::bound` is an upper bound of max |eval(x) - x^n| over x in [0, 1] for that exact n,
 // certified or estimated as the method's bound_kind says, so the renderer can pick the cheapest
 // method a scene cannot tell apart.
+//
+// n per lane (a material whose n varies per pixel): where method.supports_varying_n(),
+// prepare_range(method, n_lo, n_hi) once, then eval(range, x, n) with each lane's own n.
+// `PreparedRange::bound` holds over x in [0, 1] and every n in [n_lo, n_hi] (docs/cosn.md says,
+// method by method, how it is derived and which methods cannot take n per lane).
 #pragma once
 
 #include <cassert>
@@ -27,6 +32,11 @@
 namespace specula::cosn {
 
 struct Method;
+
+namespace detail {
+template <class T>
+void check_constants_type(const Method* method);
+}  // namespace detail
 
 // The families of methods; each has one constants type (a struct in its .cpp whose
 // `static constexpr Family kFamily` names it) and one kernel.
@@ -67,7 +77,43 @@ struct Prepared {
 
  private:
   template <class T>
-  void check_constants_type() const;
+  void check_constants_type() const {
+    detail::check_constants_type<T>(method);
+  }
+  alignas(kConstantsAlign) std::byte constants_[kConstantsSize] = {};
+};
+
+// State of one method for every exponent in [n_lo, n_hi], for eval with n per lane: the fields
+// every method fills and the family's typed constants (as Prepared). Cheap to copy.
+struct PreparedRange {
+  const Method* method = nullptr;
+  // The range after clamping to [0, 10000] (NaN as 0), as float; n_lo <= n_hi. eval clamps each
+  // lane's n to it (NaN as n_lo), so the bound below holds for every input.
+  float n_lo = 0.0f, n_hi = 0.0f;
+  // max |eval(x, n) - x^n| over x in [0, 1] and n in [n_lo, n_hi], of kind bound_kind(): derived
+  // for every n at once where the method's bound is certified, the largest per-n bound over
+  // sampled n where it is estimated (docs/cosn.md).
+  double bound = 1.0;
+  // eval(x, n) == 0 for every x <= zero_below and every n in the range (as Prepared::zero_below;
+  // 0 where the method states no more than the contract's x <= 0).
+  float zero_below = 0.0f;
+
+  inline BoundKind bound_kind() const;
+
+  template <class T>
+  const T& constants() const {
+    detail::check_constants_type<T>(method);
+    return *std::launder(reinterpret_cast<const T*>(constants_));
+  }
+  template <class T>
+  void set_constants(const T& value) {
+    detail::check_constants_type<T>(method);
+    ::new (static_cast<void*>(constants_)) T(value);
+  }
+
+  static constexpr std::size_t kConstantsSize = 32, kConstantsAlign = 16;
+
+ private:
   alignas(kConstantsAlign) std::byte constants_[kConstantsSize] = {};
 };
 
@@ -85,16 +131,31 @@ struct Method : MethodInfo {
   // alignment needed. Thread-safe (reads p only).
   void (*eval_span)(const Prepared& p, const float* x, float* y, std::size_t count);
 
+  // n per lane; all three null where the method cannot take it (docs/cosn.md says why).
+  // The state for every n in [n_lo, n_hi] (doubles, clamped to [0, 10000], NaN as 0, n_lo <= n_hi).
+  PreparedRange (*prepare_range_for)(const Method& self, double n_lo, double n_hi) = nullptr;
+  // Eight lanes, lane i with exponent n[i] (clamped to the range, NaN as n_lo). Where the range
+  // holds a float exponent m, a lane with n[i] = m gives Prepared(m)'s eval bits (exp2-poly: for
+  // x at or above the per-n short path's threshold; below it both are within the bound).
+  F8 (*eval_varying)(const PreparedRange& p, F8 x, F8 n) = nullptr;
+  // y[i] = eval_varying(p, x[i], n[i]) for i in [0, count), as eval_span (y may be x or n).
+  void (*eval_varying_span)(const PreparedRange& p, const float* x, const float* n, float* y,
+                            std::size_t count) = nullptr;
+
   Prepared prepare(double n) const { return prepare_for(*this, n); }
+  bool supports_varying_n() const { return prepare_range_for != nullptr; }
 };
 
 inline BoundKind Prepared::bound_kind() const { return method->bound_kind; }
+inline BoundKind PreparedRange::bound_kind() const { return method->bound_kind; }
 
 template <class T>
-void Prepared::check_constants_type() const {
+void detail::check_constants_type([[maybe_unused]] const Method* method) {
   static_assert(std::is_trivially_copyable_v<T>, "constants are copied as bytes");
-  static_assert(sizeof(T) <= kConstantsSize, "raise Prepared::kConstantsSize");
-  static_assert(alignof(T) <= kConstantsAlign, "raise Prepared::kConstantsAlign");
+  static_assert(sizeof(T) <= Prepared::kConstantsSize, "raise Prepared::kConstantsSize");
+  static_assert(alignof(T) <= Prepared::kConstantsAlign, "raise Prepared::kConstantsAlign");
+  static_assert(Prepared::kConstantsSize == PreparedRange::kConstantsSize &&
+                Prepared::kConstantsAlign == PreparedRange::kConstantsAlign);
   assert(method && method->family == T::kFamily && "constants of another family");
 }
 
@@ -114,5 +175,15 @@ inline void eval(const Prepared& p, std::span<const float> x, std::span<float> y
                                 std::to_string(y.size()) + " outputs");
   p.method->eval_span(p, x.data(), y.data(), x.size());
 }
+
+// The state of method m for every n in [n_lo, n_hi] (clamped to [0, 10000], NaN as 0; given in
+// either order). Throws std::invalid_argument when !m.supports_varying_n().
+PreparedRange prepare_range(const Method& m, double n_lo, double n_hi);
+// Lane i: cosn(x[i], n[i]) by the range's method (n clamped to the range).
+inline F8 eval(const PreparedRange& p, F8 x, F8 n) { return p.method->eval_varying(p, x, n); }
+// y[i] = cosn(x[i], n[i]) for every i; x, n, y of one size (else std::invalid_argument, nothing
+// written); y may be x or n.
+void eval(const PreparedRange& p, std::span<const float> x, std::span<const float> n,
+          std::span<float> y);
 
 }  // namespace specula::cosn

@@ -37,11 +37,33 @@ struct ExactKernel {
   }
 };
 
+// n per lane: the same double pow with each lane's n (a float, kept in double), so a lane gives
+// Prepared(n)'s bits for the same n. Bound: the per-n bound, which does not depend on n.
+struct ExactVaryingKernel {
+  explicit ExactVaryingKernel(const PreparedRange&) {}
+  F8 operator()(F8 x, F8 n) const {
+    alignas(32) float in[8], ns[8], out[8];
+    x.store(in);
+    n.store(ns);
+    for (int i = 0; i < 8; ++i) out[i] = static_cast<float>(reference(in[i], ns[i]));
+    return detail::apply_contract(x, F8::load(out));
+  }
+};
+
+PreparedRange prepare_range_exact(const Method& self, double n_lo, double n_hi) {
+  PreparedRange p = detail::prepared_range_for(self, n_lo, n_hi);
+  p.bound = detail::kFlushError;
+  p.zero_below = detail::zero_region_of_monotone_range(p);
+  return p;
+}
+
 }  // namespace
 
 extern const Method kExact{{"exact", "(float) std::pow((double) x, n)", "C library pow (double)",
                             BoundKind::certified, 99.0},
                            Family::exact, prepare_exact, detail::eval_lanes<ExactKernel>,
-                           detail::eval_span<ExactKernel>};
+                           detail::eval_span<ExactKernel>, prepare_range_exact,
+                           detail::eval_varying_lanes<ExactVaryingKernel>,
+                           detail::eval_varying_span<ExactVaryingKernel>};
 
 }  // namespace specula::cosn

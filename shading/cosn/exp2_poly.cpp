@@ -138,6 +138,39 @@ using FastKernel = Exp2LogKernel<k::kLog2Q2, k::kExp2C3>;
 using MidKernel = Exp2LogKernel<k::kLog2Q4, k::kExp2C3>;
 using PreciseKernel = Exp2LogKernel<k::kLog2Q7, k::kExp2C5>;
 
+// n per lane: the general path (t = n log2 x per lane, then the contract), the per-n kernel's
+// bits wherever that kernel takes the general path (n < 1/4, or x at or above its short path's
+// threshold x0(n)); below x0 the per-n kernel returns 0 where this one may return a value just
+// above 2^-24. Bound: pow_exp2_log2_bound_weighted, certified and independent of n, so it holds
+// for every n of the range at once.
+template <const auto& Q, const auto& P>
+struct Exp2LogVaryingKernel {
+  explicit Exp2LogVaryingKernel(const PreparedRange&) {}
+  F8 operator()(F8 x, F8 n) const {
+    return detail::apply_contract(x, detail::pow_exp2_log2(x, n, Q, P));
+  }
+};
+
+PreparedRange prepare_range_tier(const Method& m, double n_lo, double n_hi, double q_err,
+                                 double p_err) {
+  PreparedRange p = detail::prepared_range_for(m, n_lo, n_hi);
+  p.bound = detail::pow_exp2_log2_bound_weighted(q_err + detail::kPolySlack,
+                                                 p_err + detail::kPolySlack);
+  return p;
+}
+PreparedRange prepare_range_fast(const Method& self, double n_lo, double n_hi) {
+  return prepare_range_tier(self, n_lo, n_hi, k::kLog2Q2RelError, k::kExp2C3WeightedError);
+}
+PreparedRange prepare_range_mid(const Method& self, double n_lo, double n_hi) {
+  return prepare_range_tier(self, n_lo, n_hi, k::kLog2Q4RelError, k::kExp2C3WeightedError);
+}
+PreparedRange prepare_range_precise(const Method& self, double n_lo, double n_hi) {
+  return prepare_range_tier(self, n_lo, n_hi, k::kLog2Q7RelError, k::kExp2C5WeightedError);
+}
+using FastVaryingKernel = Exp2LogVaryingKernel<k::kLog2Q2, k::kExp2C3>;
+using MidVaryingKernel = Exp2LogVaryingKernel<k::kLog2Q4, k::kExp2C3>;
+using PreciseVaryingKernel = Exp2LogVaryingKernel<k::kLog2Q7, k::kExp2C5>;
+
 }  // namespace
 
 extern const Method kExp2PolyFast{{"exp2-poly-fast",
@@ -145,18 +178,24 @@ extern const Method kExp2PolyFast{{"exp2-poly-fast",
                                    "minimax fit (this project), musl reduction (Nagy 2017)",
                                    BoundKind::certified, 4.6},
                                   Family::exp2_poly, prepare_fast, detail::eval_lanes<FastKernel>,
-                                  detail::eval_span<FastKernel>};
+                                  detail::eval_span<FastKernel>, prepare_range_fast,
+                                  detail::eval_varying_lanes<FastVaryingKernel>,
+                                  detail::eval_varying_span<FastVaryingKernel>};
 extern const Method kExp2PolyMid{{"exp2-poly-mid", "exp2(n log2 x), log2 deg 5, exp2 deg 3 (minimax)",
                                   "minimax fit (this project), musl reduction (Nagy 2017)",
                                   BoundKind::certified, 5.2},
                                  Family::exp2_poly, prepare_mid, detail::eval_lanes<MidKernel>,
-                                 detail::eval_span<MidKernel>};
+                                 detail::eval_span<MidKernel>, prepare_range_mid,
+                                 detail::eval_varying_lanes<MidVaryingKernel>,
+                                 detail::eval_varying_span<MidVaryingKernel>};
 extern const Method kExp2PolyPrecise{{"exp2-poly-precise",
                                       "exp2(n log2 x), log2 deg 8, exp2 deg 5 (minimax)",
                                       "minimax fit (this project), musl reduction (Nagy 2017)",
                                       BoundKind::certified, 6.8},
                                      Family::exp2_poly, prepare_precise,
                                      detail::eval_lanes<PreciseKernel>,
-                                     detail::eval_span<PreciseKernel>};
+                                     detail::eval_span<PreciseKernel>, prepare_range_precise,
+                                     detail::eval_varying_lanes<PreciseVaryingKernel>,
+                                     detail::eval_varying_span<PreciseVaryingKernel>};
 
 }  // namespace specula::cosn

@@ -93,6 +93,28 @@ struct LimitKernel {
 constexpr auto eval_limit = detail::eval_lanes<LimitKernel>;
 constexpr auto eval_limit_span = detail::eval_span<LimitKernel>;
 
+// n per lane, for the fixed-N forms (limit-k4, limit-k8): r = n / 2^k per lane (exact: a power
+// of two), no second-order term, the same k squarings, so a lane gives Prepared(n)'s bits for the
+// same n. (limit and limit-corrected choose k from n: per lane that is a masked squaring loop to
+// the range's largest k, not provided; docs/cosn.md.) Bound: estimated, the largest per-n bound
+// over exponents sampled across the range.
+template <int k>
+struct LimitFixedVaryingKernel {
+  explicit LimitFixedVaryingKernel(const PreparedRange&) {}
+  F8 operator()(F8 x, F8 n) const {
+    const F8 d = F8(1.0f) - x;
+    F8 db = min(d * (n * F8(std::ldexp(1.0f, -k))), F8(1.0f));
+    for (int i = 0; i < k; ++i) db = fma(-db, db, db + db);
+    return detail::apply_contract(x, F8(1.0f) - db);
+  }
+};
+
+PreparedRange prepare_range_fixed(const Method& self, double n_lo, double n_hi) {
+  PreparedRange p = detail::prepared_range_for(self, n_lo, n_hi);
+  p.bound = detail::sampled_range_bound(self, p.n_lo, p.n_hi);
+  return p;
+}
+
 }  // namespace
 
 extern const Method kLimit{{"limit", "max(0, 1 - n(1-x)/2^k)^(2^k), 2^k nearest n", "Lyon 1993",
@@ -100,10 +122,14 @@ extern const Method kLimit{{"limit", "max(0, 1 - n(1-x)/2^k)^(2^k), 2^k nearest 
                            Family::limit, prepare_limit, eval_limit, eval_limit_span};
 extern const Method kLimitK4{{"limit-k4", "max(0, 1 - n(1-x)/16)^16", "Lyon 1993",
                               BoundKind::estimated, 3.7},
-                             Family::limit, prepare_limit_k4, eval_limit, eval_limit_span};
+                             Family::limit, prepare_limit_k4, eval_limit, eval_limit_span,
+                             prepare_range_fixed, detail::eval_varying_lanes<LimitFixedVaryingKernel<4>>,
+                             detail::eval_varying_span<LimitFixedVaryingKernel<4>>};
 extern const Method kLimitK8{{"limit-k8", "max(0, 1 - n(1-x)/256)^256", "Lyon 1993",
                               BoundKind::estimated, 7.0},
-                             Family::limit, prepare_limit_k8, eval_limit, eval_limit_span};
+                             Family::limit, prepare_limit_k8, eval_limit, eval_limit_span,
+                             prepare_range_fixed, detail::eval_varying_lanes<LimitFixedVaryingKernel<8>>,
+                             detail::eval_varying_span<LimitFixedVaryingKernel<8>>};
 extern const Method kLimitCorrected{
     {"limit-corrected", "max(0, 1 - r d - r(1-r)/2 d^2)^(2^k), d = 1-x, r = n/2^k",
      "Lyon 1993 + second-order base (this project)", BoundKind::estimated, 8.8},

@@ -69,6 +69,53 @@ void eval_span(const Prepared& p, const float* x, float* y, std::size_t count) {
 // DAZ, so a region found there would not hold in IEEE mode). p.method must be set.
 float zero_region_of_monotone(const Prepared& p);
 
+// A PreparedRange with the fields every method fills: method, n_lo <= n_hi (clamped, as float).
+inline PreparedRange prepared_range_for(const Method& m, double n_lo, double n_hi) {
+  PreparedRange p;
+  p.method = &m;
+  const float a = static_cast<float>(clamp_exponent(n_lo)), b = static_cast<float>(clamp_exponent(n_hi));
+  p.n_lo = a < b ? a : b;
+  p.n_hi = a < b ? b : a;
+  return p;
+}
+
+// Each lane's n clamped to the range; NaN -> n_lo (max returns its second operand on NaN).
+inline F8 clamp_to_range(const PreparedRange& p, F8 n) {
+  return min(max(n, F8(p.n_lo)), F8(p.n_hi));
+}
+
+// The per-lane eval entries of a Method, over a kernel type constructed from the PreparedRange
+// whose `F8 operator()(F8 x, F8 n) const` evaluates eight lanes with n already in the range.
+template <class Kernel>
+F8 eval_varying_lanes(const PreparedRange& p, F8 x, F8 n) {
+  return Kernel(p)(x, clamp_to_range(p, n));
+}
+
+template <class Kernel>
+void eval_varying_span(const PreparedRange& p, const float* x, const float* n, float* y,
+                       std::size_t count) {
+  const Kernel kernel(p);
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8)
+    kernel(F8::loadu(x + i), clamp_to_range(p, F8::loadu(n + i))).storeu(y + i);
+  if (i < count) {
+    const M8 tail = M8::first(static_cast<int>(count - i));
+    store_masked(y + i, tail,
+                 kernel(load_masked(x + i, tail), clamp_to_range(p, load_masked(n + i, tail))));
+  }
+}
+
+// PreparedRange::zero_below of a method whose eval is non-decreasing in x and non-increasing in
+// n for x in [0, 1] (x^n falls with n there; exact and pow-float round a value within far less
+// than a float step of it): zero_region_of_monotone at n = n_lo, whose zero region every larger
+// n contains. p.method must be set.
+float zero_region_of_monotone_range(const PreparedRange& p);
+
+// PreparedRange::bound of a method with an ESTIMATED per-n bound: the largest Prepared::bound
+// over 65 exponents spread over [n_lo, n_hi] (both ends included, evenly in log(1 + n)), times
+// 1.01 for the exponents between samples. An estimate in n on top of the per-n estimate in x.
+double sampled_range_bound(const Method& m, float n_lo, float n_hi);
+
 // Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x
 // and log-spaced in 1 - x) and golden-section refinement around the largest samples. An
 // ESTIMATE, not a proof: methods that use it have BoundKind::estimated.

@@ -32,13 +32,8 @@ Prepared prepare_pow_float(const Method& self, double n) {
   return p;
 }
 
-struct PowFloatKernel {
-  D8 n;
-  explicit PowFloatKernel(const Prepared& p) : n(p.constants<PowFloatConstants>().n) {}
-  F8 operator()(F8 x) const;
-};
-
-inline F8 PowFloatKernel::operator()(F8 x) const {
+// x^n for exponents n in [0, 10000] in double lanes (one per lane or all the same).
+inline F8 pow_float_lanes(F8 x, D8 n) {
   const M8 subnormal = x < F8(0x1p-126f);
   const F8 xs = select(subnormal, x * F8(0x1p24f), x);
   const I8 bits = as_int(xs);
@@ -75,6 +70,26 @@ inline F8 PowFloatKernel::operator()(F8 x) const {
   return detail::apply_contract(x, as_float(as_int(y) + (to_int(i) << 23)));
 }
 
+struct PowFloatKernel {
+  D8 n;
+  explicit PowFloatKernel(const Prepared& p) : n(p.constants<PowFloatConstants>().n) {}
+  F8 operator()(F8 x) const { return pow_float_lanes(x, n); }
+};
+
+// n per lane: the same kernel with each lane's n, so a lane gives Prepared(n)'s bits for the
+// same n. Bound: the per-n bound, which does not depend on n.
+struct PowFloatVaryingKernel {
+  explicit PowFloatVaryingKernel(const PreparedRange&) {}
+  F8 operator()(F8 x, F8 n) const { return pow_float_lanes(x, D8(n)); }
+};
+
+PreparedRange prepare_range_pow_float(const Method& self, double n_lo, double n_hi) {
+  PreparedRange p = detail::prepared_range_for(self, n_lo, n_hi);
+  p.bound = detail::kFlushError + 1e-11;
+  p.zero_below = detail::zero_region_of_monotone_range(p);
+  return p;
+}
+
 }  // namespace
 
 extern const Method kPowFloat{{"pow-float", "exp2(n log2 x) in double lanes, rounded once to float",
@@ -82,6 +97,8 @@ extern const Method kPowFloat{{"pow-float", "exp2(n log2 x) in double lanes, rou
                                BoundKind::certified, 22.0},
                               Family::pow_float, prepare_pow_float,
                               detail::eval_lanes<PowFloatKernel>,
-                              detail::eval_span<PowFloatKernel>};
+                              detail::eval_span<PowFloatKernel>, prepare_range_pow_float,
+                              detail::eval_varying_lanes<PowFloatVaryingKernel>,
+                              detail::eval_varying_span<PowFloatVaryingKernel>};
 
 }  // namespace specula::cosn

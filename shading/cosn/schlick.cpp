@@ -33,11 +33,26 @@ struct SchlickKernel {
   F8 operator()(F8 x) const { return detail::apply_contract(x, x / fma(n, F8(1.0f) - x, x)); }
 };
 
+// n per lane: the same formula with each lane's n, so a lane gives Prepared(n)'s bits for the
+// same n. Bound: estimated, the largest per-n bound over exponents sampled across the range.
+struct SchlickVaryingKernel {
+  explicit SchlickVaryingKernel(const PreparedRange&) {}
+  F8 operator()(F8 x, F8 n) const { return detail::apply_contract(x, x / fma(n, F8(1.0f) - x, x)); }
+};
+
+PreparedRange prepare_range_schlick(const Method& self, double n_lo, double n_hi) {
+  PreparedRange p = detail::prepared_range_for(self, n_lo, n_hi);
+  p.bound = detail::sampled_range_bound(self, p.n_lo, p.n_hi);
+  return p;
+}
+
 }  // namespace
 
 extern const Method kSchlick{{"schlick", "x / (n - n*x + x)", "Schlick 1994", BoundKind::estimated,
                               2.2},
                              Family::schlick, prepare_schlick, detail::eval_lanes<SchlickKernel>,
-                             detail::eval_span<SchlickKernel>};
+                             detail::eval_span<SchlickKernel>, prepare_range_schlick,
+                             detail::eval_varying_lanes<SchlickVaryingKernel>,
+                             detail::eval_varying_span<SchlickVaryingKernel>};
 
 }  // namespace specula::cosn

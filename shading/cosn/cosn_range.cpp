@@ -1,0 +1,47 @@
+// n per lane: the entry points over each method's per-lane kernel, and the pieces the methods'
+// range bounds share (docs/cosn.md "n per lane").
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "shading/cosn/method_support.h"
+
+namespace specula::cosn {
+
+PreparedRange prepare_range(const Method& m, double n_lo, double n_hi) {
+  if (!m.supports_varying_n())
+    throw std::invalid_argument("cosn method '" + std::string(m.name) +
+                                "' cannot take n per lane (docs/cosn.md)");
+  return m.prepare_range_for(m, n_lo, n_hi);
+}
+
+void eval(const PreparedRange& p, std::span<const float> x, std::span<const float> n,
+          std::span<float> y) {
+  if (x.size() != y.size() || n.size() != y.size())
+    throw std::invalid_argument("cosn::eval: " + std::to_string(x.size()) + " inputs, " +
+                                std::to_string(n.size()) + " exponents but " +
+                                std::to_string(y.size()) + " outputs");
+  p.method->eval_varying_span(p, x.data(), n.data(), y.data(), y.size());
+}
+
+namespace detail {
+
+float zero_region_of_monotone_range(const PreparedRange& range) {
+  const Prepared at_lo = range.method->prepare(range.n_lo);
+  return zero_region_of_monotone(at_lo);
+}
+
+double sampled_range_bound(const Method& m, float n_lo, float n_hi) {
+  constexpr int kSamples = 65;
+  const double lo = std::log1p(n_lo), hi = std::log1p(n_hi);
+  double best = std::max(m.prepare(n_lo).bound, m.prepare(n_hi).bound);
+  for (int i = 1; i + 1 < kSamples; ++i) {
+    const double n = std::expm1(lo + (hi - lo) * i / (kSamples - 1));
+    best = std::max(best, m.prepare(static_cast<float>(n)).bound);
+  }
+  return best * 1.01;
+}
+
+}  // namespace detail
+}  // namespace specula::cosn
