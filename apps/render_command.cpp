@@ -71,9 +71,17 @@ void print_choices(const std::vector<MaterialChoice>& choices) {
   for (const MaterialChoice& c : choices) {
     const cosn::Method* method = cosn::find_method(c.method);
     const std::string_view kind = method ? cosn::to_string(method->bound_kind) : "unknown";
-    std::printf("  material '%s': cosn %s, n = %g, bound %.3g %.*s (<= %.3g levels)",
-                c.material.c_str(), c.method.c_str(), c.n, c.bound, static_cast<int>(kind.size()),
-                kind.data(), c.bound_levels);
+    if (c.varying_n)
+      std::printf("  material '%s': cosn %s, n per pixel in [%g, %g], bound over that range %.3g "
+                  "%.*s (<= %.3g levels)",
+                  c.material.c_str(), c.method.c_str(), c.n_lo, c.n_hi, c.bound,
+                  static_cast<int>(kind.size()), kind.data(), c.bound_levels);
+    else
+      std::printf("  material '%s': cosn %s, n = %g, bound %.3g %.*s (<= %.3g levels)",
+                  c.material.c_str(), c.method.c_str(), c.n, c.bound, static_cast<int>(kind.size()),
+                  kind.data(), c.bound_levels);
+    if (!c.unsupported_request.empty())
+      std::printf(" (%s cannot take n per pixel)", c.unsupported_request.c_str());
     if (c.skip_below > 0) std::printf(", highlight skipped at x <= %.3g", c.skip_below);
     std::printf("\n");
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -99,14 +101,86 @@ const cosn::Prepared& CosnChooser::prepared(const cosn::Method& method, double n
   return cache_.back().prepared;
 }
 
+const cosn::PreparedRange& CosnChooser::prepared_range(const cosn::Method& method, double n_lo,
+                                                       double n_hi) {
+  for (const RangeEntry& e : range_cache_)
+    if (e.method == &method && e.n_lo == n_lo && e.n_hi == n_hi) return e.prepared;
+  constexpr size_t kMaxEntries = 256;  // ranges that change every frame: start afresh
+  if (range_cache_.size() == kMaxEntries) range_cache_.clear();
+  range_cache_.push_back({&method, n_lo, n_hi, cosn::prepare_range(method, n_lo, n_hi)});
+  return range_cache_.back().prepared;
+}
+
+void CosnChooser::choose_for_range(const Material& material, size_t m, const FrameOptions& options,
+                                   double scale, ShininessRange range, ChosenMethods& out) {
+  static const std::vector<const cosn::Method*> candidates = methods_by_cost();
+  const cosn::Method* exact = cosn::find_method("exact");
+  const std::string& requested = requested_method(options, m);
+  const bool automatic = requested == "auto";
+  const ShadingModel model = effective_model(material, options.overrides);
+  // The shader's exponents (Blinn: n/2), monotone in n, so the range maps end to end.
+  const double lo = cosn_exponent(model, std::min(range.lo, range.hi)),
+               hi = cosn_exponent(model, std::max(range.lo, range.hi));
+  const cosn::PreparedRange* pick = nullptr;
+  MaterialChoice& choice = out.choices[m];
+  choice.unsupported_request.clear();
+  if (automatic) {
+    for (const cosn::Method* c : candidates) {
+      if (!c->supports_varying_n()) continue;
+      const cosn::PreparedRange& p = prepared_range(*c, lo, hi);
+      if (p.bound * scale * kLevelsPerLinearUnit <= options.tolerance) {
+        pick = &p;
+        break;
+      }
+    }
+  } else if (const cosn::Method* named = cosn::find_method(requested); !named->supports_varying_n()) {
+    choice.unsupported_request = requested;
+  } else {
+    pick = &prepared_range(*named, lo, hi);
+  }
+  if (!pick) pick = &prepared_range(*exact, lo, hi);
+  double bound = pick->bound, skip_below = 0.0;
+  if (automatic && pick->n_lo > 0.0f) {
+    // As for one n, with the tail taken at the smallest n: x <= s gives x^n <= s^n_lo.
+    const double tail = 0.5 * options.tolerance / (scale * kLevelsPerLinearUnit);
+    skip_below = tail >= 1.0 ? 1.0 : std::pow(tail, 1.0 / pick->n_lo);
+    if (scale > 0.0) bound = std::max(bound, std::pow(skip_below, double(pick->n_lo)));
+  }
+  out.prepared_range[m] = *pick;
+  // The per-n slot keeps the method, prepared for the range's low end (a valid state for a
+  // caller that ignores the range).
+  out.prepared[m] = prepared(*pick->method, lo);
+  choice.method.assign(pick->method->name);
+  choice.n = effective_shininess(material, options.overrides);
+  choice.varying_n = true;
+  choice.n_lo = std::min(range.lo, range.hi);
+  choice.n_hi = std::max(range.lo, range.hi);
+  choice.bound = bound;
+  choice.bound_certified = pick->bound_kind() == cosn::BoundKind::certified;
+  choice.bound_levels = bound * scale * kLevelsPerLinearUnit;
+  choice.skip_below = skip_below;
+}
+
 void CosnChooser::choose(const Scene& scene, const FrameOptions& options,
-                         const std::vector<ShadingLight>& lights, ChosenMethods& out) {
+                         const std::vector<ShadingLight>& lights, ChosenMethods& out,
+                         std::span<const ShininessRange> shininess_ranges) {
   specular_scale_per_material(scene, lights, lo_, hi_, scale_);
   static const std::vector<const cosn::Method*> candidates = methods_by_cost();
   const cosn::Method* exact = cosn::find_method("exact");
   out.choices.resize(scene.materials.size());
   out.prepared.resize(scene.materials.size());
+  out.prepared_range.assign(scene.materials.size(), cosn::PreparedRange{});
+  if (!shininess_ranges.empty() && shininess_ranges.size() != scene.materials.size())
+    throw std::invalid_argument("CosnChooser::choose: " + std::to_string(shininess_ranges.size()) +
+                                " shininess ranges for " + std::to_string(scene.materials.size()) +
+                                " materials");
   for (size_t m = 0; m < scene.materials.size(); ++m) {
+    if (!shininess_ranges.empty() && shininess_ranges[m].varying &&
+        !options.overrides.has_shininess) {
+      assign_material_label(scene, m, out.choices[m].material);
+      choose_for_range(scene.materials[m], m, options, scale_[m], shininess_ranges[m], out);
+      continue;
+    }
     const std::string& requested = requested_method(options, m);
     const bool automatic = requested == "auto";
     const double n = effective_shininess(scene.materials[m], options.overrides);
@@ -142,16 +216,20 @@ void CosnChooser::choose(const Scene& scene, const FrameOptions& options,
     choice.bound_certified = pick->bound_kind() == cosn::BoundKind::certified;
     choice.bound_levels = bound * scale_[m] * kLevelsPerLinearUnit;
     choice.skip_below = skip_below;
+    choice.varying_n = false;
+    choice.n_lo = choice.n_hi = n;
+    choice.unsupported_request.clear();
   }
 }
 
-std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const FrameOptions& options) {
+std::vector<MaterialChoice> choose_cosn_methods(const Scene& scene, const FrameOptions& options,
+                                                std::span<const ShininessRange> shininess_ranges) {
   validate_frame_options(scene, options);
   std::vector<ShadingLight> lights;
   prepare_frame_lights(scene, options, lights);
   CosnChooser chooser;
   ChosenMethods chosen;
-  chooser.choose(scene, options, lights, chosen);
+  chooser.choose(scene, options, lights, chosen, shininess_ranges);
   return chosen.choices;
 }
 

@@ -2,6 +2,7 @@
 #include "scene/gltf_primitives.h"
 
 #include "scene/gltf_accessors.h"
+#include "scene/mesh_tangents.h"
 
 #include <glm/glm.hpp>
 
@@ -129,6 +130,10 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
       }
     }
   }
+  // A normal map needs tangents: computed where the file gives none (mesh_tangents.h).
+  if (mesh.tangents.empty() && !mesh.uvs.empty() && prim.material >= 0 &&
+      source_.model.materials[size_t(prim.material)].normalTexture.index >= 0)
+    generate_tangents(mesh);
   meshes_.push_back(std::move(mesh));
   return int(meshes_.size()) - 1;
 }

@@ -17,7 +17,7 @@ set(SPECULA_SLOW_TESTS test_cosn_accuracy test_cosn_cli test_cosn_contract test_
                        test_cosn_report_cli test_profile_cli test_render_cli)
 set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli)
 set(SPECULA_MODELS_TESTS test_cosn_auto test_gltf_cli test_gltf_models test_gltf_render
-                         test_render_models)
+                         test_mesh_tangents test_render_models)
 
 # One executable per tests/test_*.cpp, each test case registered with ctest.
 file(GLOB SPECULA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -44,6 +44,9 @@ foreach(src ${SPECULA_TESTS})
        "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endforeach()
+
+# Reads the shared models' TANGENT attributes itself, through tinygltf.
+target_link_libraries(test_mesh_tangents PRIVATE TinyGLTF::TinyGLTF)
 
 # Comments state contracts and reasons, never history (scripts/check_comments.py), and the
 # checker's own samples of what must and must not be reported.
