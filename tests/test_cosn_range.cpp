@@ -4,6 +4,7 @@
 // form, and the methods that cannot take n per lane refuse.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -79,7 +80,11 @@ TEST(CosnRange, RangeBoundHoldsOnDenseSamplesOfXAndN) {
       const PreparedRange range = prepare_range(*m, r[0], r[1]);
       EXPECT_EQ(range.bound_kind(), m->bound_kind);
       ASSERT_GT(range.bound, 0.0);
-      std::uniform_real_distribution<float> pick(range.n_lo, range.n_hi);
+      // n spread evenly in log(1 + n), so that small n are drawn from wide ranges too.
+      std::uniform_real_distribution<double> spread(std::log1p(range.n_lo), std::log1p(range.n_hi));
+      auto pick = [&](std::mt19937& g) {
+        return std::clamp(static_cast<float>(std::expm1(spread(g))), range.n_lo, range.n_hi);
+      };
       double worst = 0.0;
       for (int s = 0; s < 48; ++s) {
         alignas(32) float ns[8];
@@ -96,7 +101,7 @@ TEST(CosnRange, RangeBoundHoldsOnDenseSamplesOfXAndN) {
       }
       // The bound is not vacuous: within a factor of 100 of what the samples show.
       if (worst > 1e-6) {
-        EXPECT_LT(range.bound, 100.0 * worst) << m->name;
+        EXPECT_LT(range.bound, 100.0 * worst) << m->name << " range [" << r[0] << ", " << r[1] << "]";
       }
     }
   }
@@ -158,10 +163,12 @@ TEST(CosnRange, MethodsWithoutPerLaneExponentRefuse) {
     if (m->supports_varying_n()) continue;
     EXPECT_THROW(prepare_range(*m, 1.0, 2.0), std::invalid_argument) << m->name;
   }
-  for (std::string_view name : {"exact", "pow-float", "exp2-poly-fast", "exp2-poly-mid",
-                                "exp2-poly-precise"})
+  for (std::string_view name : {"exact", "pow-float", "square-multiply", "exp2-poly-fast",
+                                "exp2-poly-mid", "exp2-poly-precise", "limit", "limit-corrected",
+                                "limit-k4", "limit-k8", "schlick"})
     EXPECT_TRUE(find_method(name)->supports_varying_n()) << name;
   EXPECT_FALSE(find_method("table")->supports_varying_n());
+  EXPECT_FALSE(find_method("sg")->supports_varying_n());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/mesh_tangents.h"
+#include "specula/scene.h"
 #include "tests/support/paths.h"
 
 namespace specula {
@@ -187,6 +188,25 @@ TEST(MeshTangents, AgreeWithTheTangentsOfSharedModels) {
     EXPECT_GE(f, 0.95) << name;
     EXPECT_GE(w, 0.98) << name;
   }
+}
+
+// The importer computes tangents exactly where a normal map needs them and the file has none.
+TEST(MeshTangents, ImportGeneratesTangentsOnlyForNormalMappedMeshesWithout) {
+  const std::filesystem::path models = test::models_dir();
+  if (!std::filesystem::exists(models / "NormalTangentTest")) GTEST_SKIP() << test::models_missing_message();
+  const auto mapped = load_gltf(models / "NormalTangentTest" / "glTF" / "NormalTangentTest.gltf");
+  ASSERT_TRUE(mapped) << mapped.error();
+  for (const Mesh& m : mapped->scene.meshes) {
+    ASSERT_EQ(m.tangents.size(), m.positions.size());
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      const glm::vec3 t(m.tangents[i]);
+      ASSERT_NEAR(glm::length(t), 1.0f, 1e-5f);
+      ASSERT_NEAR(glm::dot(t, glm::normalize(m.normals[i])), 0.0f, 1e-5f);
+    }
+  }
+  const auto plain = load_gltf(models / "BoxTextured" / "glTF" / "BoxTextured.gltf");  // no normal map
+  ASSERT_TRUE(plain) << plain.error();
+  for (const Mesh& m : plain->scene.meshes) EXPECT_TRUE(m.tangents.empty());
 }
 
 }  // namespace

@@ -33,13 +33,27 @@ float zero_region_of_monotone_range(const PreparedRange& range) {
 }
 
 double sampled_range_bound(const Method& m, float n_lo, float n_hi) {
+  double best = 0.0;
+  auto sample = [&](double n) {
+    if (n >= n_lo && n <= n_hi) best = std::max(best, m.prepare(static_cast<float>(n)).bound);
+  };
   constexpr int kSamples = 65;
   const double lo = std::log1p(n_lo), hi = std::log1p(n_hi);
-  double best = std::max(m.prepare(n_lo).bound, m.prepare(n_hi).bound);
-  for (int i = 1; i + 1 < kSamples; ++i) {
-    const double n = std::expm1(lo + (hi - lo) * i / (kSamples - 1));
-    best = std::max(best, m.prepare(static_cast<float>(n)).bound);
-  }
+  for (int i = 0; i < kSamples; ++i) sample(std::expm1(lo + (hi - lo) * i / (kSamples - 1)));
+  sample(n_lo);
+  sample(n_hi);
+  // Sixteen per octave from 2^-10 up, where per-n errors change fastest for small n.
+  for (int j = -160; j <= 16 * 14; ++j) sample(std::exp2(j / 16.0));
+  // Where methods change their constants with n (the limit family's N = 2^k): each power of two,
+  // the point 4/3 2^k between 2^k and 2^(k+1) that is equally near both in 1/N, and the floats
+  // either side of both.
+  for (int k = -2; k <= 14; ++k)
+    for (double n : {std::ldexp(1.0, k), std::ldexp(4.0 / 3.0, k)}) {
+      const float f = static_cast<float>(n);
+      sample(f);
+      sample(std::nextafter(f, 0.0f));
+      sample(std::nextafter(f, 2e4f));
+    }
   return best * 1.01;
 }
 

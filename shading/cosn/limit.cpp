@@ -93,46 +93,90 @@ struct LimitKernel {
 constexpr auto eval_limit = detail::eval_lanes<LimitKernel>;
 constexpr auto eval_limit_span = detail::eval_span<LimitKernel>;
 
-// n per lane, for the fixed-N forms (limit-k4, limit-k8): r = n / 2^k per lane (exact: a power
-// of two), no second-order term, the same k squarings, so a lane gives Prepared(n)'s bits for the
-// same n. (limit and limit-corrected choose k from n: per lane that is a masked squaring loop to
-// the range's largest k, not provided; docs/cosn.md.) Bound: estimated, the largest per-n bound
-// over exponents sampled across the range.
-template <int k>
-struct LimitFixedVaryingKernel {
-  explicit LimitFixedVaryingKernel(const PreparedRange&) {}
+// n per lane. Each lane takes the constants prepare gives its n, computed as prepare does: k
+// (limit: the power of two nearer in 1/N, decided in double lanes; limit-corrected: ceil(log2 n)
+// from the float's bits; limit-k4/k8: fixed), r = n / 2^k (exact: a power of two), second =
+// r (1 - r) / 2 in double lanes rounded once, as prepare's double expression; then k squarings
+// in the lanes that still need them, up to the range's largest k. So a lane gives Prepared(n)'s
+// bits for the same n. Bound: estimated, the largest per-n bound over exponents sampled across
+// the range (sampled_range_bound, which includes the powers of two where k changes).
+enum class KRule { nearest, ceil_log2, fixed };
+
+// ceil(log2 n) for n > 1 from the float's bits (the exponent, plus 1 unless n is a power of two);
+// 0 for n <= 1 (and NaN, which clamp_to_range has removed).
+inline I8 ceil_log2_lanes(F8 n) {
+  const I8 b = as_int(n);
+  const I8 e = srl(b, 23) - I8(127);
+  const I8 up = select((b & I8(0x007fffff)) != I8(0), I8(1), I8(0));
+  return select(n > F8(1.0f), e + up, I8(0));
+}
+
+template <KRule rule, int fixed_k>
+struct LimitVaryingKernel {
+  int max_squarings;
+  explicit LimitVaryingKernel(const PreparedRange& p)
+      : max_squarings(rule == KRule::fixed ? fixed_k : ceil_log2(p.n_hi)) {}
+  static int ceil_log2(double n) { return n <= 1.0 ? 0 : static_cast<int>(std::ceil(std::log2(n))); }
   F8 operator()(F8 x, F8 n) const {
+    I8 k(fixed_k);
+    if constexpr (rule != KRule::fixed) {
+      const I8 hi = ceil_log2_lanes(n);
+      k = hi;
+      if constexpr (rule == KRule::nearest) {
+        const I8 lo = max(hi - I8(1), I8(0));
+        const D8 inv = D8(1.0) / D8(n);
+        const D8 at_lo = inv - D8(as_float((I8(127) - lo) << 23)),
+                 at_hi = inv - D8(as_float((I8(127) - hi) << 23));
+        const M8 nearer_lo = (max(at_lo, -at_lo) < max(at_hi, -at_hi)) & (n > F8::zero());
+        k = select(nearer_lo, lo, hi);
+      }
+    }
+    const F8 r = n * as_float((I8(127) - k) << 23);  // n / 2^k, exact
+    F8 second = F8::zero();
+    if constexpr (rule == KRule::ceil_log2) {
+      const D8 rd(r);
+      second = to_float(D8(0.5) * rd * (D8(1.0) - rd));
+    }
     const F8 d = F8(1.0f) - x;
-    F8 db = min(d * (n * F8(std::ldexp(1.0f, -k))), F8(1.0f));
-    for (int i = 0; i < k; ++i) db = fma(-db, db, db + db);
+    F8 db = min(d * fma(second, d, r), F8(1.0f));
+    for (int i = 0; i < max_squarings; ++i)
+      db = select(I8(i) < k, fma(-db, db, db + db), db);
     return detail::apply_contract(x, F8(1.0f) - db);
   }
 };
 
-PreparedRange prepare_range_fixed(const Method& self, double n_lo, double n_hi) {
+PreparedRange prepare_range_sampled(const Method& self, double n_lo, double n_hi) {
   PreparedRange p = detail::prepared_range_for(self, n_lo, n_hi);
   p.bound = detail::sampled_range_bound(self, p.n_lo, p.n_hi);
   return p;
 }
 
+template <KRule rule, int fixed_k = 0>
+constexpr auto eval_limit_varying = detail::eval_varying_lanes<LimitVaryingKernel<rule, fixed_k>>;
+template <KRule rule, int fixed_k = 0>
+constexpr auto eval_limit_varying_span = detail::eval_varying_span<LimitVaryingKernel<rule, fixed_k>>;
+
 }  // namespace
 
 extern const Method kLimit{{"limit", "max(0, 1 - n(1-x)/2^k)^(2^k), 2^k nearest n", "Lyon 1993",
                             BoundKind::estimated, 9.0},
-                           Family::limit, prepare_limit, eval_limit, eval_limit_span};
+                           Family::limit, prepare_limit, eval_limit, eval_limit_span,
+                           prepare_range_sampled, eval_limit_varying<KRule::nearest>,
+                           eval_limit_varying_span<KRule::nearest>};
 extern const Method kLimitK4{{"limit-k4", "max(0, 1 - n(1-x)/16)^16", "Lyon 1993",
                               BoundKind::estimated, 3.7},
                              Family::limit, prepare_limit_k4, eval_limit, eval_limit_span,
-                             prepare_range_fixed, detail::eval_varying_lanes<LimitFixedVaryingKernel<4>>,
-                             detail::eval_varying_span<LimitFixedVaryingKernel<4>>};
+                             prepare_range_sampled, eval_limit_varying<KRule::fixed, 4>,
+                             eval_limit_varying_span<KRule::fixed, 4>};
 extern const Method kLimitK8{{"limit-k8", "max(0, 1 - n(1-x)/256)^256", "Lyon 1993",
                               BoundKind::estimated, 7.0},
                              Family::limit, prepare_limit_k8, eval_limit, eval_limit_span,
-                             prepare_range_fixed, detail::eval_varying_lanes<LimitFixedVaryingKernel<8>>,
-                             detail::eval_varying_span<LimitFixedVaryingKernel<8>>};
+                             prepare_range_sampled, eval_limit_varying<KRule::fixed, 8>,
+                             eval_limit_varying_span<KRule::fixed, 8>};
 extern const Method kLimitCorrected{
     {"limit-corrected", "max(0, 1 - r d - r(1-r)/2 d^2)^(2^k), d = 1-x, r = n/2^k",
      "Lyon 1993 + second-order base (this project)", BoundKind::estimated, 8.8},
-    Family::limit, prepare_limit_corrected, eval_limit, eval_limit_span};
+    Family::limit, prepare_limit_corrected, eval_limit, eval_limit_span, prepare_range_sampled,
+    eval_limit_varying<KRule::ceil_log2>, eval_limit_varying_span<KRule::ceil_log2>};
 
 }  // namespace specula::cosn

@@ -112,8 +112,10 @@ void eval_varying_span(const PreparedRange& p, const float* x, const float* n, f
 float zero_region_of_monotone_range(const PreparedRange& p);
 
 // PreparedRange::bound of a method with an ESTIMATED per-n bound: the largest Prepared::bound
-// over 65 exponents spread over [n_lo, n_hi] (both ends included, evenly in log(1 + n)), times
-// 1.01 for the exponents between samples. An estimate in n on top of the per-n estimate in x.
+// over the exponents of [n_lo, n_hi] among 65 spread evenly in log(1 + n) (both ends included),
+// sixteen per octave from 2^-10 up, and those where the limit family's constants change (powers of two, 4/3 times them, and their
+// neighbouring floats), times 1.01 for the exponents between samples. An estimate in n on top of
+// the per-n estimate in x.
 double sampled_range_bound(const Method& m, float n_lo, float n_hi);
 
 // Max over x in [0, 1] of |f(x) - x^n| for a smooth f, estimated by dense sampling (uniform in x
