@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
+#include "apps/atomic_file.h"
 #include "apps/command.h"
 #include "apps/cosn_cli.h"
 #include "apps/output_path.h"
@@ -93,24 +93,7 @@ void require_writable_dir(const std::filesystem::path& dir) {
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   check_output_path(path);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw Failure("cannot write '" + path.string() + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Failure("cannot write '" + path.string() + "': " + ec.message());
-  }
+  cli::write_file_atomically(path, std::string_view(content));
 }
 
 }  // namespace specula::cli::cosn_cli

@@ -1,14 +1,15 @@
 #include "apps/image_output.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <span>
 #include <string>
-#include <system_error>
 #include <vector>
 
+#include "apps/atomic_file.h"
 #include "apps/command.h"
 
 namespace specula::cli {
@@ -21,39 +22,27 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-std::filesystem::path folder_of(const std::filesystem::path& path) {
-  const std::filesystem::path parent = path.parent_path();
-  return parent.empty() ? std::filesystem::path(".") : parent;
-}
-
-// Writes `pixels` (channels x width x height of `type`) to a temporary name beside `path`,
-// then renames it over `path`.
+// Encodes `pixels` (channels x width x height of `type`) in memory, in the format of `path`'s
+// extension, and writes the bytes atomically (apps/atomic_file.h).
 void write_atomically(const std::filesystem::path& path, int width, int height, int channels,
                       OIIO::TypeDesc type, const void* pixels, OIIO::stride_t pixel_stride) {
-  const std::filesystem::path tmp =
-      folder_of(path) / ("." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                         path.extension().string());
-  auto out = OIIO::ImageOutput::create(tmp.string());
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw Failure("cannot write '" + path.string() + "': " + OIIO::geterror());
+  if (!out->supports("ioproxy") || !out->set_ioproxy(&memory))
+    throw Failure("cannot write '" + path.string() + "': its format cannot be encoded in memory");
   OIIO::ImageSpec spec(width, height, channels, type);
   if (type == OIIO::TypeDesc::UINT8) spec.attribute("oiio:ColorSpace", "sRGB");
   else spec.attribute("oiio:ColorSpace", "Linear");
-  bool ok = out->open(tmp.string(), spec);
+  bool ok = out->open(path.string(), spec);
   ok = ok && out->write_image(type, pixels, pixel_stride);
   ok = out->close() && ok;
   if (!ok) {
     const std::string why = out->geterror();
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw Failure("cannot write '" + path.string() + "': " + (why.empty() ? "I/O error" : why));
+    throw Failure("cannot write '" + path.string() + "': " + (why.empty() ? "encoding failed" : why));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw Failure("cannot write '" + path.string() + "': " + ec.message());
-  }
+  write_file_atomically(path, std::as_bytes(std::span(encoded.data(), encoded.size())));
 }
 
 }  // namespace

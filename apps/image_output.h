@@ -1,7 +1,7 @@
 // Writing rendered images with OpenImageIO: PNG (8-bit sRGB) or EXR (32-bit float, linear),
-// chosen by the file's extension. Every write goes to a temporary file in the destination folder
-// and is renamed over the destination only when complete, so an error never leaves a partial
-// file and never touches an existing one.
+// chosen by the file's extension. The image is encoded in memory and written with
+// write_file_atomically (apps/atomic_file.h), so an error never leaves a partial file and never
+// touches an existing one.
 #pragma once
 
 #include <cstdint>

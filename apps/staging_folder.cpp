@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "apps/atomic_file.h"
 #include "apps/command.h"
 
 namespace specula::cli {
@@ -45,17 +46,16 @@ void StagingFolder::commit() {
   std::set<std::string> written;
   for (const auto& entry : fs::directory_iterator(staging_, ec)) written.insert(entry.path().filename().string());
   if (ec) throw Failure("cannot read '" + staging_.string() + "': " + ec.message());
+  // Every result is made durable before the first one is moved, so that a crash after the
+  // moves cannot leave an empty or truncated file under a result's name.
+  for (const std::string& name : written) sync_file(staging_ / name);
+  std::string manifest;
   written.insert(kManifestName);
-  {
-    std::ofstream manifest(staging_ / kManifestName);
-    for (const std::string& name : written) manifest << name << '\n';
-    if (!manifest.flush()) throw Failure("cannot write '" + (staging_ / kManifestName).string() + "'");
-  }
+  for (const std::string& name : written) manifest += name + '\n';
+  write_file_atomically(staging_ / kManifestName, std::string_view(manifest));
   const std::set<std::string> previous = read_manifest(destination_ / kManifestName);
-  for (const std::string& name : written) {
-    fs::rename(staging_ / name, destination_ / name, ec);
-    if (ec) throw Failure("cannot move results into '" + destination_.string() + "': " + ec.message());
-  }
+  for (const std::string& name : written) rename_file(staging_ / name, destination_ / name);
+  sync_file(destination_);
   for (const std::string& name : previous) {
     // A stale result of the previous run; a folder of that name is not ours to remove.
     if (!written.count(name) && fs::is_regular_file(destination_ / name, ec)) fs::remove(destination_ / name, ec);

@@ -1,6 +1,8 @@
 // A folder of results that appears complete or not at all: files are written into a hidden
 // staging folder inside the destination and moved into it by commit(); if commit() is never
-// reached (an error), the staging folder is removed and the destination is as it was.
+// reached (an error), the staging folder is removed and the destination is as it was. Files are
+// fsync'd before they are moved; should a move fail part way (an error naming the file), the
+// files already moved are complete.
 // commit() also lists the files it moved in the destination's kManifestName, so that the next
 // commit into the same folder removes the files of this one that it does not write again (a
 // report of other exponents leaves no stale charts behind); files it did not write are never
