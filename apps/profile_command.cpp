@@ -266,7 +266,8 @@ void setup_profile(CLI::App& app) {
       "frame_time_vs_error.png and worst_error.png into DIR.");
   cmd->add_option("scene", args->scene, "default | large | sphere:N[:LIGHTS] | FILE.gltf/.glb")
       ->capture_default_str();
-  cmd->add_option("--scene", args->scene_index, "scene index in a glTF file (default: its own)");
+  cmd->add_option("--scene", args->scene_index, "scene index in a glTF file, from 0 (default: its own)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--n", args->n_list, "exponents, comma separated")->capture_default_str();
   cmd->add_option("--methods", args->methods, "cos^n methods, comma separated, or all (auto is always added)")
       ->capture_default_str();

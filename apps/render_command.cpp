@@ -37,6 +37,7 @@ struct RenderArgs {
   bool has_shininess = false;  // --shininess given
   int camera = -1;
   int scene_index = -1;
+  bool strict = false;
   int threads = hardware_threads();  // every core, as the library's Renderer by default
   int ssaa = 1;
   double exposure = 1.0;
@@ -91,7 +92,7 @@ void run_render(const RenderArgs& a) {
     image_format_for(a.output);
     check_output_path(a.output);
   }
-  Scene scene = load_scene_argument(a.scene, a.scene_index);
+  Scene scene = load_scene_argument(a.scene, a.scene_index, a.strict);
   try {
     validate_frame_options(scene, options);
   } catch (const std::invalid_argument& e) {
@@ -183,8 +184,12 @@ void setup_render(CLI::App& app) {
       ->capture_default_str();
   CLI::Option* shininess = cmd->add_option("--shininess", args->shininess,
                                            "override every material's exponent n (0..10000)");
-  cmd->add_option("--camera", args->camera, "camera index in the scene (default: the first)");
-  cmd->add_option("--scene", args->scene_index, "scene index in a glTF file (default: its own)");
+  cmd->add_option("--camera", args->camera, "camera index in the scene, from 0 (default: the first)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scene", args->scene_index, "scene index in a glTF file, from 0 (default: its own)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--strict", args->strict,
+                "refuse a glTF file that breaks any rule of the glTF 2.0 specification (else a warning)");
   cmd->add_option("--threads", args->threads, "render threads (the image does not depend on it)")
       ->capture_default_str();
   cmd->add_option("--ssaa", args->ssaa, "supersampling: 1, 2 or 4 (n x n samples per pixel)")

@@ -11,7 +11,7 @@
 
 namespace specula::cli {
 
-Scene load_scene_argument(const std::string& argument, int scene_index) {
+Scene load_scene_argument(const std::string& argument, int scene_index, bool strict) {
   if (is_builtin_scene_name(argument)) {
     if (scene_index != -1)
       throw Failure("--scene selects a scene inside a glTF file; built-in scene '" + argument +
@@ -24,6 +24,7 @@ Scene load_scene_argument(const std::string& argument, int scene_index) {
   }
   GltfImportOptions gltf;
   gltf.scene = scene_index;
+  gltf.strict = strict;
   std::vector<std::string> warnings;
   try {
     Scene scene = import_gltf(argument, gltf, warnings);

@@ -29,6 +29,7 @@ Result<LoadedScene> loaded_or_error(const std::filesystem::path& file, Import&& 
 GltfImportOptions import_options(const GltfLoadOptions& options) {
   GltfImportOptions o;
   o.scene = options.scene;
+  o.strict = options.strict;
   return o;
 }
 

@@ -3,7 +3,8 @@
 // entry of extensionsRequired), picks the scene to draw (§3.5.1: `scene`, else scene 0, else
 // every root node), walks its nodes (gltf_nodes.h), checks the world bounds against
 // kMaxCoordinate and lights the result (gltf_lights.h). The warnings of the stages are appended
-// in a fixed order: tinygltf's, "the file defines no scene", primitives without POSITION, point
+// in a fixed order: tinygltf's, the specification's rules (gltf_validation.h; refused under
+// GltfImportOptions::strict), "the file defines no scene", primitives without POSITION, point
 // and line primitives, BLEND, textures, the default light rig.
 //
 // Errors: an unsupported required extension, a scene index out of range (given or the file's
@@ -18,6 +19,7 @@
 #include "scene/gltf_materials.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_primitives.h"
+#include "scene/gltf_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +70,9 @@ Scene import_model(const GltfSource& source, const GltfImportOptions& options,
         std::end(kSupportedRequired))
       source.fail("requires the unsupported extension " + ext);
   }
+  const std::vector<std::string> violations = gltf::specification_violations(source);
+  if (options.strict && !violations.empty()) source.fail(violations.front() + " (strict loading)");
+  warnings.insert(warnings.end(), violations.begin(), violations.end());
   Scene scene;
   gltf::GltfMaterials materials(source, scene.materials);
   gltf::GltfPrimitives primitives(source, materials, scene.meshes, warnings);

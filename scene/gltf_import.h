@@ -60,6 +60,7 @@ namespace specula {
 
 struct GltfImportOptions {
   int scene = -1;  // the glTF scene to draw; -1: the file's `scene`, else scene 0
+  bool strict = false;  // refuse every violation of the specification (gltf_validation.h)
 };
 
 // Loads `file` (.gltf or .glb; the format is told by the content, not the extension).

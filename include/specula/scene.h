@@ -145,6 +145,9 @@ struct Scene {
 
 struct GltfLoadOptions {
   int scene = -1;  // the glTF scene to load; -1: the file's `scene`, else scene 0
+  // Refuse a file that breaks any MUST of the glTF 2.0 specification or its schema (an error
+  // naming the rule), instead of loading it with a warning naming the rule.
+  bool strict = false;
 };
 
 // A scene and what loading it ignored or replaced (one line each: skipped point and line
