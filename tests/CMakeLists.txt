@@ -18,6 +18,12 @@ set(SPECULA_SLOW_TESTS test_cosn_accuracy test_cosn_cli test_cosn_contract test_
 set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli)
 set(SPECULA_MODELS_TESTS test_cosn_auto test_gltf_cli test_gltf_models test_gltf_render
                          test_render_models)
+# Reliability (docs/reliability.md): the tests that start the command line for every injected
+# write fault, the extreme scenes (a 16384 x 16384 image, 10 million triangles) and the long run
+# of 10,000 frames; tests/allocation_counter.h replaces operator new in the tests that include it.
+list(APPEND SPECULA_SLOW_TESTS test_output_faults test_extreme_scenes test_long_run)
+list(APPEND SPECULA_THREADS_TESTS test_extreme_scenes test_long_run)
+list(APPEND SPECULA_MODELS_TESTS test_gltf_validation)
 
 # One executable per tests/test_*.cpp, each test case registered with ctest.
 file(GLOB SPECULA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
