@@ -138,6 +138,10 @@ int clip_triangle(const ClipVolume& volume, const ClipVertex in[3], int num_attr
     count = n < 3 ? 0 : n;
     src ^= 1;
   }
+  // A cut between vertices of very different magnitude (|w| near 2^100 against the w plane's
+  // 2^-20) can lose every bit of w: such a polygon, which would have w <= 0, is dropped.
+  for (int i = 0; i < count; ++i)
+    if (!(buffer[src][i].position.w > 0.0) || !is_finite(buffer[src][i].position)) return 0;
   for (int i = 0; i < count; ++i) out[i] = buffer[src][i];
   return count;
 }
