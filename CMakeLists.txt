@@ -29,6 +29,7 @@ endif()
 set(SPECULA_MODELS_DIR "${_specula_default_models_dir}" CACHE PATH
     "Folder of the Khronos glTF sample models (<Model>/glTF/<Model>.gltf); empty: tests that need them skip")
 option(SPECULA_WARNINGS_AS_ERRORS "Build specula's own targets with -Werror" OFF)
+option(SPECULA_FUZZ "Build the libFuzzer targets in fuzz/ (clang; docs/reliability.md)" OFF)
 
 # The default build type is a cache setting, so only the top-level project may choose it; the
 # variables below are scoped to specula's directories and do not reach a parent project.
@@ -61,7 +62,11 @@ endif()
 # ---- dependencies -------------------------------------------------------------------------------
 include(GNUInstallDirs)
 find_package(glm REQUIRED CONFIG)
-find_package(TinyGLTF REQUIRED CONFIG)
+if(SPECULA_FUZZ)
+  include(fuzz/tinygltf_instrumented.cmake)  # tinygltf compiled with the sanitizers
+else()
+  find_package(TinyGLTF REQUIRED CONFIG)
+endif()
 find_package(Threads REQUIRED)
 
 # ---- the library --------------------------------------------------------------------------------
@@ -142,6 +147,10 @@ if(SPECULA_BUILD_TESTS)
 endif()
 if(SPECULA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SPECULA_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 # ---- the Python module (python/) ----------------------------------------------------------------

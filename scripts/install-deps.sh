@@ -13,6 +13,8 @@ packages=(
   python3-dask python3-distributed  # python3 -m specula.batch, frames as Dask tasks
   qemu-user  # emulates a CPU without AVX2 for tests/test_cpu_guard.cpp
   chromium   # opens report.html headless for tests/test_report_browser.cpp
+  clang-14 libclang-rt-14-dev  # the fuzz build (fuzz/: libFuzzer, ASan, UBSan)
+  nlohmann-json3-dev libstb-dev  # tinygltf compiled from its header in the fuzz build
 )
 
 missing=()
