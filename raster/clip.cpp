@@ -139,9 +139,16 @@ int clip_triangle(const ClipVolume& volume, const ClipVertex in[3], int num_attr
     src ^= 1;
   }
   // A cut between vertices of very different magnitude (|w| near 2^100 against the w plane's
-  // 2^-20) can lose every bit of w: such a polygon, which would have w <= 0, is dropped.
-  for (int i = 0; i < count; ++i)
-    if (!(buffer[src][i].position.w > 0.0) || !is_finite(buffer[src][i].position)) return 0;
+  // 2^-20) can lose every bit of its position: a polygon left with a vertex of w <= 0, not
+  // finite, or beyond twice the guard band (where the snap's int range ends) is dropped.
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec4& v = buffer[src][i].position;
+    if (!(v.w > 0.0) || !is_finite(v)) return 0;
+    const double x = v.x / v.w, y = v.y / v.w;
+    if (!(x >= -2.0 * volume.kx_lo && x <= 2.0 * volume.kx_hi && y <= 2.0 * volume.ky_lo &&
+          y >= -2.0 * volume.ky_hi))
+      return 0;
+  }
   for (int i = 0; i < count; ++i) out[i] = buffer[src][i];
   return count;
 }

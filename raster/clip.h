@@ -60,8 +60,9 @@ struct ClipVertex {
 
 // Clips triangle `in` against the planes in `planes` (an outcode union), writes the polygon
 // (convex, same winding as the input) to `out` and returns its vertex count: 0 when nothing is
-// left (or when rounding left a vertex with w <= 0 or not finite), else 3..kMaxClipVertices, every
-// vertex with w > 0. Only the first num_attributes attributes are interpolated.
+// left (or when rounding left a vertex with w <= 0, not finite or beyond twice the guard band),
+// else 3..kMaxClipVertices, every vertex with w > 0. Only the first num_attributes attributes are
+// interpolated.
 int clip_triangle(const ClipVolume& volume, const ClipVertex in[3], int num_attributes,
                   unsigned planes, ClipVertex out[kMaxClipVertices]);
 

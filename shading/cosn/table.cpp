@@ -50,14 +50,16 @@ Prepared prepare_table(const Method& self, double n) {
     // Max |x^n - chord| on [a, a + h]: where n x^(n-1) = slope (x^n is convex or concave).
     const double a = x0 + j * h, slope = (v[j + 1] - v[j]) / h;
     if (nc != 0.0 && nc != 1.0 && slope > 0.0) {
-      // For n near 0, slope / n overflows: the same point through logarithms (it lies near 0,
-      // where x^n jumps from 0 to about 1).
-      const double ratio = slope / nc;
-      double xs = std::isfinite(ratio) ? std::pow(ratio, 1.0 / (nc - 1.0))
-                                       : std::exp((std::log(slope) - std::log(nc)) / (nc - 1.0));
+      double xs = std::pow(slope / nc, 1.0 / (nc - 1.0));
       xs = std::clamp(xs, a, a + h);
       chord = std::max(chord, std::abs(std::pow(xs, nc) - (v[j] + slope * (xs - a))));
     }
+  }
+  // For 0 < n < 1 the point above may lie below every float (or slope / n overflow, for n near
+  // 0): x^n then jumps from 0 to about 1 between x = 0 and the smallest positive float, 2^-149.
+  if (nc > 0.0 && nc < 1.0) {
+    const double tiniest = std::ldexp(1.0, -149);
+    chord = std::max(chord, std::pow(tiniest, nc) - (v[0] + (v[1] - v[0]) / h * tiniest));
   }
   (*table)[kIntervals] = static_cast<float>(v[kIntervals]);
   (*table)[2 * kIntervals + 1] = 0.0f;
