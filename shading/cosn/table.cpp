@@ -55,6 +55,12 @@ Prepared prepare_table(const Method& self, double n) {
       chord = std::max(chord, std::abs(std::pow(xs, nc) - (v[j] + slope * (xs - a))));
     }
   }
+  // For 0 < n < 1 the point above may lie below every float (or slope / n overflow, for n near
+  // 0): x^n then jumps from 0 to about 1 between x = 0 and the smallest positive float, 2^-149.
+  if (nc > 0.0 && nc < 1.0) {
+    const double tiniest = std::ldexp(1.0, -149);
+    chord = std::max(chord, std::pow(tiniest, nc) - (v[0] + (v[1] - v[0]) / h * tiniest));
+  }
   (*table)[kIntervals] = static_cast<float>(v[kIntervals]);
   (*table)[2 * kIntervals + 1] = 0.0f;
   p.set_constants(TableConstants{table->data(), x0, inv_h});
