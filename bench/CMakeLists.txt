@@ -4,6 +4,7 @@ find_path(SLEEF_INCLUDE_DIR sleef.h)
 
 # One program per bench/bench_*.cpp.
 file(GLOB SPECULA_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(REMOVE_ITEM SPECULA_BENCHES ${CMAKE_CURRENT_SOURCE_DIR}/bench_llvmpipe.cpp)
 foreach(src ${SPECULA_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -15,3 +16,16 @@ foreach(src ${SPECULA_BENCHES})
     target_link_libraries(${name} PRIVATE ${SLEEF_LIBRARY})
   endif()
 endforeach()
+
+# The llvmpipe comparison (bench_llvmpipe.cpp, scripts/llvmpipe_matrix.py): only where OSMesa is
+# installed (Debian: libosmesa6-dev).
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_FOUND)
+  add_executable(bench_llvmpipe bench_llvmpipe.cpp)
+  target_link_libraries(bench_llvmpipe PRIVATE specula_internal PkgConfig::OSMESA)
+else()
+  message(STATUS "bench_llvmpipe skipped: OSMesa (pkg-config osmesa, libosmesa6-dev) not found")
+endif()

@@ -7,6 +7,7 @@ packages=(
   g++ cmake ninja-build pkg-config git
   libglm-dev libtinygltf-dev libopenimageio-dev libcli11-dev
   libbenchmark-dev libgtest-dev libsleef-dev
+  libosmesa6-dev  # llvmpipe through OSMesa for bench/bench_llvmpipe.cpp
   python3 python3-numpy python3-matplotlib
   python3-dev python3-pybind11  # the Python module specula (python/)
   python3-pytest  # its tests, run by ctest
