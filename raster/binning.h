@@ -5,7 +5,8 @@
 // of its tile (the raster pass tests every sample exactly); a tile a triangle covers a sample of
 // is never left out.
 // Two passes: while setup runs, TileBinner appends (tile << 32 | slot) entries and counts them per
-// tile; at prepare()'s end, finish_bins() sorts them into the bins (a stable counting sort).
+// tile (each setup thread into its own BinEntries); at prepare()'s end, plan_bins() and
+// scatter_bins() sort them into the bins (a stable counting sort).
 // TileBinner is inline here because it runs inside setup's batch loop.
 #pragma once
 
@@ -168,9 +169,22 @@ class TileBinner {
   std::size_t entries_;  // entries of scratch_.entries written (the vector may be longer)
 };
 
-// The second pass: sorts the entries of every draw prepared since the last call into `bins`
-// (counting sort, stable: each bin keeps submission order), after the slots bins already holds
-// from an earlier prepare() of the same frame; leaves `scratch` empty and its counts zero.
-void finish_bins(BinEntries& scratch, TileBins& bins, int tiles);
+// The second pass, split so that each setup thread sorts its own entries (no serial pass over
+// the entries): the threads' entries are of consecutive runs of triangles, in thread order, so a
+// tile's bin is thread 0's entries for it, then thread 1's, and so on.
+// plan_bins (one thread; tiles x threads steps): sets bins.start for the entries of every
+// `threads` since the last call, after the slots bins already holds from an earlier prepare() of
+// the same frame (moved into place), and turns each thread's per-tile counts into the position
+// of its first entry of that tile.
+void plan_bins(std::span<BinEntries> threads, TileBins& bins, int tiles);
+// Then, on any thread, once per thread's entries (in parallel): writes them into the bins,
+// leaving `entries` empty and its counts zero.
+void scatter_bins(BinEntries& entries, TileBins& bins);
+
+// Both passes for one thread's entries.
+inline void finish_bins(BinEntries& scratch, TileBins& bins, int tiles) {
+  plan_bins({&scratch, 1}, bins, tiles);
+  scatter_bins(scratch, bins);
+}
 
 }  // namespace specula::raster

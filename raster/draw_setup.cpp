@@ -1,10 +1,12 @@
 // Stage 1, Frame::prepare(): every pending draw set up and binned (draw_setup.h), then the bins
-// sorted (binning.h). The frame's per-slot arrays are sized for every triangle up front and
-// written in place.
+// sorted (binning.h), each step split over the setup threads. The frame's per-slot arrays are
+// sized for every triangle up front and written in place.
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <span>
 
 #include "raster/binning.h"
 #include "raster/clip.h"
@@ -19,44 +21,40 @@ namespace specula::raster {
 
 namespace {
 
-// Stage 1 for one draw: its triangles eight at a time, straight into the frame's arrays.
+constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
+
+// Stage 1 for a run of one draw's triangles, eight at a time, straight into the frame's arrays at
+// the worker's next slots and into the worker's bin entries.
 class DrawSetup {
  public:
-  DrawSetup(Frame::State& s, const DrawInput& draw, const ClipVolume& volume, std::size_t& used)
-      : s_(s), draw_(draw), volume_(volume), used_(used),
-        binner_(s.bin_entries, s.tiles_x), nv_(s.desc.num_varyings), stride_(plane_stride(nv_)),
-        setup_{s.viewport, draw.cull, draw.front_ccw, static_cast<uint32_t>(s.draws.size() - 1),
-               draw.needs_discard} {}
+  DrawSetup(Frame::State& s, SetupWorker& worker, BinEntries& bins, const DrawInput& draw,
+            uint32_t draw_index, const SetupVertices& screen, const unsigned* outcode,
+            const ClipVolume& volume)
+      : s_(s), w_(worker), draw_(draw), screen_(screen), outcode_(outcode), volume_(volume),
+        binner_(bins, s.tiles_x), nv_(s.desc.num_varyings), stride_(plane_stride(nv_)),
+        setup_{s.viewport, draw.cull, draw.front_ccw, draw_index, draw.needs_discard} {}
 
-  void run() {
-    SetupScratch& scratch = s_.setup_scratch;
+  // Triangles [first, end) of the draw; stops early when the worker overflows.
+  void run(std::size_t first, std::size_t end) {
     const std::size_t num_vertices = draw_.positions.size();
-    const std::size_t num_triangles = draw_.indices.size() / 3;
-    binner_.room(num_triangles + 16);  // about one entry per small triangle; grown when needed
-    // Vertices: outcode, and the snapped position of those inside every plane.
-    scratch.screen.resize(num_vertices);
-    scratch.outcode.resize(num_vertices);
-    classify_and_snap(draw_.positions, volume_, s_.viewport, scratch.outcode.data(),
-                      scratch.screen.vertex.data(),
-                      draw_.varyings.first(static_cast<std::size_t>(nv_) * num_vertices));
-    const SetupVertices screen = scratch.screen.view(nv_, draw_.varyings.data());
-    const int32_t* outcode = reinterpret_cast<const int32_t*>(scratch.outcode.data());
+    binner_.room(end - first + 16);  // about one entry per small triangle; grown when needed
+    const int32_t* outcode = reinterpret_cast<const int32_t*>(outcode_);
     // Vertex indices are gathered as int32 (positions.size() < 2^31): an index >= 2^31 reads as
     // negative, so (i >= 0 && i < n) is the unsigned test i < n.
     const I8 n(static_cast<int32_t>(num_vertices));
     const I8 step3 = I8::step() * I8(3);
     auto in_range = [&](I8 i) { return (i >= I8(0)) & (i < n); };
-    for (std::size_t t0 = 0; t0 < num_triangles; t0 += 8) {
-      const M8 lanes = M8::first(static_cast<int>(std::min<std::size_t>(8, num_triangles - t0)));
+    for (std::size_t t0 = first; t0 < end && !w_.overflow; t0 += 8) {
+      const M8 lanes = M8::first(static_cast<int>(std::min<std::size_t>(8, end - t0)));
       const int32_t* index = reinterpret_cast<const int32_t*>(&draw_.indices[3 * t0]);
       I8 triple[3];  // vertex indices 0, 1, 2 of each lane's triangle
-      if (t0 + 8 <= num_triangles)
+      if (t0 + 8 <= end)
         load_records3(index, triple);
       else
         for (int k = 0; k < 3; ++k) triple[k] = gather_masked(index, step3 + I8(k), lanes, I8(0));
       const M8 valid = lanes & in_range(triple[0]) & in_range(triple[1]) & in_range(triple[2]);
       if (none(valid)) {
-        s_.stats.triangles_invalid += count(lanes);
+        w_.stats.triangles_invalid += count(lanes);
         continue;
       }
       const I8 i0 = select(valid, triple[0], I8(0)), i1 = select(valid, triple[1], I8(0)),
@@ -64,7 +62,7 @@ class DrawSetup {
       // The records flag the vertices outside a plane (inv_w = -1, see classify_and_snap): only a
       // batch with such a vertex gathers their outcodes.
       SetupRecords records;
-      load_setup_records(screen, i0, i1, i2, records);
+      load_setup_records(screen_, i0, i1, i2, records);
       const I8 flagged = as_int(records.vertex[0][3]) | as_int(records.vertex[1][3]) |
                          as_int(records.vertex[2][3]);  // sign bit
       M8 inside = valid, clip = M8::first(0);
@@ -78,12 +76,12 @@ class DrawSetup {
         const M8 outside = ok & (all_out != I8(0));  // entirely outside one plane
         inside = ok & (any_out == I8(0));
         clip = andnot(andnot(ok, outside), inside);
-        s_.stats.triangles_invalid += count(invalid);
-        s_.stats.triangles_culled += count(outside);
+        w_.stats.triangles_invalid += count(invalid);
+        w_.stats.triangles_culled += count(outside);
       }
-      s_.stats.triangles_invalid += count(andnot(lanes, valid));
+      w_.stats.triangles_invalid += count(andnot(lanes, valid));
       if (none(clip)) {
-        emit(screen, records, i0, i1, i2, inside);
+        emit(screen_, records, i0, i1, i2, inside);
         continue;
       }
       // Clipped triangles' pieces take their place in submission order.
@@ -91,37 +89,43 @@ class DrawSetup {
       for (; clip_bits != 0; clip_bits &= clip_bits - 1) {
         const int lane = __builtin_ctz(clip_bits);
         const unsigned before = (1u << lane) - 1;
-        emit(screen, records, i0, i1, i2, M8::from_bits(inside_bits & before));
+        emit(screen_, records, i0, i1, i2, M8::from_bits(inside_bits & before));
         inside_bits &= ~before;
         clip_and_emit(&draw_.indices[3 * (t0 + lane)]);
       }
-      emit(screen, records, i0, i1, i2, M8::from_bits(inside_bits));
+      emit(screen_, records, i0, i1, i2, M8::from_bits(inside_bits));
     }
     binner_.finish_draw();
   }
 
  private:
-  // Sets up the triangles of `active` and gives the kept ones the frame's next slots and bins.
+  // Sets up the triangles of `active` and gives the kept ones the worker's next slots and bins.
   // records: load_setup_records(vertices, i0, i1, i2).
   void emit(const SetupVertices& vertices, const SetupRecords& records, I8 i0, I8 i1, I8 i2, M8 active) {
     const int candidates = count(active);
-    if (candidates == 0) return;
-    if (used_ + candidates > s_.triangles.size()) grow(used_ + candidates);
-    RasterTriangle* out = &s_.triangles[used_];
+    if (candidates == 0 || w_.overflow) return;
+    std::size_t& used = w_.used;
+    if (used + candidates > w_.slot_limit) {
+      w_.overflow = true;
+      return;
+    }
+    if (used + candidates > s_.triangles.size()) grow(used + candidates);
+    RasterTriangle* out = &s_.triangles[used];
     I8 box[2];
     const unsigned kept_bits = setup_triangles(vertices, records, i0, i1, i2, active, setup_,
-                                               static_cast<uint32_t>(used_), out,
-                                               &s_.planes[used_ * stride_], box);
+                                               static_cast<uint32_t>(used), out,
+                                               &s_.planes[used * stride_], box);
     const int kept = __builtin_popcount(kept_bits);
-    s_.stats.triangles_culled += candidates - kept;
-    s_.stats.triangles_rasterized += kept;
+    w_.stats.triangles_culled += candidates - kept;
+    w_.stats.triangles_rasterized += kept;
     if (kept == 0) return;
-    std::fill_n(&s_.slot_draw[used_], kept, setup_.draw);
-    binner_.add_batch(out, kept_bits, box, used_);
-    used_ += kept;
+    std::fill_n(&s_.slot_draw[used], kept, setup_.draw);
+    binner_.add_batch(out, kept_bits, box, used);
+    used += kept;
   }
 
-  // Room for `need` slots (only clipping can need more than prepare() sized for).
+  // Room for `need` slots (only clipping can need more than prepare() sized for; only a lone
+  // setup worker grows the arrays).
   void grow(std::size_t need) {
     need = std::max(need, 2 * s_.triangles.size());
     resize_on_huge_pages(s_.triangles, need);
@@ -130,11 +134,11 @@ class DrawSetup {
   }
 
   void clip_and_emit(const uint32_t* idx) {
-    ++s_.stats.triangles_clipped;
+    ++w_.stats.triangles_clipped;
     unsigned planes = 0;
     ClipVertex corner[3];
     for (int k = 0; k < 3; ++k) {
-      planes |= s_.setup_scratch.outcode[idx[k]];
+      planes |= outcode_[idx[k]];
       corner[k].position = glm::dvec4(draw_.positions[idx[k]]);
       for (int j = 0; j < nv_; ++j)
         corner[k].attribute[j] = draw_.varyings[static_cast<std::size_t>(idx[k]) * nv_ + j];
@@ -142,12 +146,12 @@ class DrawSetup {
     ClipVertex poly[kMaxClipVertices];
     const int n = clip_triangle(volume_, corner, nv_, planes, poly);
     if (n == 0) {
-      ++s_.stats.triangles_culled;
+      ++w_.stats.triangles_culled;
       return;
     }
     // The polygon as a fan (0, i+1, i+2): at most kMaxClipVertices - 2 = 8 pieces, one batch.
     static_assert(kMaxClipVertices - 2 <= 8);
-    ScreenVertices& clipped = s_.setup_scratch.clipped;
+    ScreenVertices& clipped = w_.clipped;
     clipped.resize(0);
     clipped.varyings.clear();
     for (int i = 0; i < n; ++i) {
@@ -162,39 +166,161 @@ class DrawSetup {
   }
 
   Frame::State& s_;
+  SetupWorker& w_;
   const DrawInput& draw_;
+  const SetupVertices screen_;
+  const unsigned* const outcode_;
   const ClipVolume& volume_;
-  std::size_t& used_;  // slots taken in the frame
   TileBinner binner_;
   const int nv_, stride_;
   const SetupDraw setup_;
 };
 
+// Part `part` of `parts` of [0, n), boundaries on multiples of 8 (whole lane batches).
+std::size_t part_begin(std::size_t n, int part, int parts) {
+  if (part >= parts) return n;
+  const std::size_t size = (n + static_cast<std::size_t>(parts) - 1) / static_cast<std::size_t>(parts);
+  return std::min(n, (size + 7) / 8 * 8 * static_cast<std::size_t>(part));
+}
+
+// Setup threads worth waking for `triangles`: a few thousand triangles take a few microseconds.
+int setup_workers_for(const SetupThreads& threads, std::size_t triangles) {
+  constexpr std::size_t kTrianglesPerWorker = 4096;
+  const std::size_t useful = std::max<std::size_t>(1, triangles / kTrianglesPerWorker);
+  return static_cast<int>(std::min<std::size_t>(std::max(threads.count, 1), useful));
+}
+
 }  // namespace
 
-void Frame::prepare() {
+void Frame::prepare(const SetupThreads& threads) {
   const auto t0 = std::chrono::steady_clock::now();
   State& s = *state_;
   const std::size_t stride = static_cast<std::size_t>(plane_stride(s.desc.num_varyings));
+  const std::size_t nv = static_cast<std::size_t>(s.desc.num_varyings);
   const ClipVolume volume(s.viewport, s.desc.far_plane);
   // The frame's per-slot arrays sized for every triangle up front (only clipping can add more),
   // written in place by setup and trimmed to the slots used at the end. Not zeroed
   // (UninitializedVector) and kept between frames (Frame::reset): a frame drawn again allocates
   // and page-faults nothing, and only kept triangles' pages are ever touched.
-  std::size_t used = s.triangles.size();
-  {
-    std::size_t total = used;
-    for (const DrawInput& draw : s.pending) total += draw.indices.size() / 3;
-    s.slot_draw.resize(total);
-    resize_on_huge_pages(s.triangles, total);
-    resize_on_huge_pages(s.planes, total * stride);
-  }
-  for (const DrawInput& draw : s.pending) {
+  const std::size_t first_slot = s.triangles.size();
+  const uint32_t first_draw = static_cast<uint32_t>(s.draws.size());
+  std::size_t total_vertices = 0, total_triangles = 0;
+  // A draw of the previous draw's vertex array (another part of its index list) shares its
+  // screen vertices: they depend on the positions alone.
+  const auto shares_previous = [&](std::size_t d) {
+    return d > 0 && s.pending[d].positions.data() == s.pending[d - 1].positions.data() &&
+           s.pending[d].positions.size() == s.pending[d - 1].positions.size();
+  };
+  s.vertex_base.clear();
+  for (std::size_t d = 0; d < s.pending.size(); ++d) {
+    const DrawInput& draw = s.pending[d];
     s.draws.push_back({draw.draw_id, draw.needs_discard});
     s.stats.triangles_in += draw.indices.size() / 3;
-    DrawSetup(s, draw, volume, used).run();
+    total_triangles += draw.indices.size() / 3;
+    if (shares_previous(d)) {
+      s.vertex_base.push_back(s.vertex_base.back());
+      continue;
+    }
+    s.vertex_base.push_back(total_vertices);
+    total_vertices += draw.positions.size();
   }
-  finish_bins(s.bin_entries, s.bins, s.num_tiles());
+  s.slot_draw.resize(first_slot + total_triangles);
+  resize_on_huge_pages(s.triangles, first_slot + total_triangles);
+  resize_on_huge_pages(s.planes, (first_slot + total_triangles) * stride);
+  s.setup_scratch.screen.resize(total_vertices);
+  s.setup_scratch.outcode.resize(total_vertices);
+
+  const int workers = setup_workers_for(threads, total_triangles);
+  if (s.setup_workers.size() < static_cast<std::size_t>(workers)) s.setup_workers.resize(workers);
+  if (s.bin_entries.size() < static_cast<std::size_t>(workers)) s.bin_entries.resize(workers);
+  for (BinEntries& b : s.bin_entries)
+    if (b.count.size() != static_cast<std::size_t>(s.num_tiles())) b.count.assign(s.num_tiles(), 0);
+  // job(w) on `parts` workers, each catching its own exception; the first (by worker) rethrown.
+  auto run_parts = [&](int parts, const auto& job) {
+    for (int w = 0; w < parts; ++w) s.setup_workers[w].failure = nullptr;
+    const auto guarded = [&](int w) {
+      if (w >= parts) return;
+      try {
+        job(w);
+      } catch (...) {
+        s.setup_workers[w].failure = std::current_exception();
+      }
+    };
+    if (parts == 1) guarded(0);
+    else threads(guarded);
+    for (int w = 0; w < parts; ++w)
+      if (s.setup_workers[w].failure) std::rethrow_exception(s.setup_workers[w].failure);
+  };
+
+  // Vertices: outcode, and the snapped position of those inside every plane; per draw, each
+  // worker takes a part of its vertices.
+  SnappedVertex* const screen = s.setup_scratch.screen.vertex.data();
+  unsigned* const outcode = s.setup_scratch.outcode.data();
+  run_parts(workers, [&](int w) {
+    for (std::size_t d = 0; d < s.pending.size(); ++d) {
+      if (shares_previous(d)) continue;
+      const DrawInput& draw = s.pending[d];
+      const std::size_t n = draw.positions.size();
+      const std::size_t b = part_begin(n, w, workers), e = part_begin(n, w + 1, workers);
+      if (b == e) continue;
+      const std::size_t base = s.vertex_base[d] + b;
+      classify_and_snap(draw.positions.subspan(b, e - b), volume, s.viewport, outcode + base,
+                        screen + base, draw.varyings.subspan(nv * b, nv * (e - b)));
+    }
+  });
+
+  // Triangles: worker w takes the w-th run of the frame's triangles (all draws in submission
+  // order) and gives its kept triangles slots from the run's first triangle's index on, so the
+  // slots grow in submission order across workers (runs without a slot between them are never
+  // read).
+  auto setup_runs = [&](int parts) {
+    run_parts(parts, [&](int w) {
+      SetupWorker& worker = s.setup_workers[w];
+      const std::size_t begin = part_begin(total_triangles, w, parts);
+      const std::size_t end = part_begin(total_triangles, w + 1, parts);
+      worker.stats = FrameStats{};
+      worker.overflow = false;
+      worker.first_slot = worker.used = first_slot + begin;
+      worker.slot_limit = parts == 1 ? kUnlimited : first_slot + end;
+      std::size_t draw_begin = 0;  // the draw's first triangle in the frame's order
+      for (std::size_t d = 0; d < s.pending.size() && draw_begin < end && !worker.overflow; ++d) {
+        const DrawInput& draw = s.pending[d];
+        const std::size_t n = draw.indices.size() / 3;
+        const std::size_t b = std::max(begin, draw_begin), e = std::min(end, draw_begin + n);
+        if (b < e) {
+          const SetupVertices vertices{screen + s.vertex_base[d], draw.varyings.data(),
+                                       s.desc.num_varyings, draw.positions.size()};
+          DrawSetup(s, worker, s.bin_entries[w], draw, first_draw + static_cast<uint32_t>(d),
+                    vertices, outcode + s.vertex_base[d], volume)
+              .run(b - draw_begin, e - draw_begin);
+        }
+        draw_begin += n;
+      }
+    });
+  };
+  setup_runs(workers);
+  bool overflow = false;
+  for (int w = 0; w < workers; ++w) overflow |= s.setup_workers[w].overflow;
+  int parts = workers;
+  if (overflow) {
+    // Clipping made more pieces in some run than its triangles took slots: again on one worker,
+    // which may grow the arrays.
+    for (int w = 0; w < workers; ++w) {
+      s.bin_entries[w].entries.clear();
+      std::fill(s.bin_entries[w].count.begin(), s.bin_entries[w].count.end(), 0);
+    }
+    parts = 1;
+    setup_runs(1);
+  }
+
+  plan_bins(std::span<BinEntries>(s.bin_entries.data(), static_cast<std::size_t>(parts)), s.bins,
+            s.num_tiles());
+  run_parts(parts, [&](int w) { scatter_bins(s.bin_entries[w], s.bins); });
+  std::size_t used = first_slot;
+  for (int w = 0; w < parts; ++w) {
+    used = std::max(used, s.setup_workers[w].used);
+    s.stats += s.setup_workers[w].stats;
+  }
   s.slot_draw.resize(used);
   s.triangles.resize(used);
   s.planes.resize(used * stride);

@@ -8,9 +8,11 @@
 #pragma once
 
 #include <cstddef>
+#include <exception>
 #include <vector>
 
 #include "raster/default_init_allocator.h"
+#include "raster/frame.h"
 #include "raster/snap.h"
 #include "raster/triangle_setup.h"
 
@@ -27,11 +29,21 @@ struct ScreenVertices {
   }
 };
 
-// Setup's per-draw working arrays.
+// Setup's working arrays: every pending draw's vertices, one after the other (SetupPlan's
+// vertex_base).
 struct SetupScratch {
-  ScreenVertices screen;   // the draw's vertices
-  ScreenVertices clipped;  // the polygon of the triangle being clipped
+  ScreenVertices screen;
   UninitializedVector<unsigned> outcode;  // per vertex
+};
+
+// One setup thread's own state: it sets up a run of consecutive triangles into the frame's slots
+// [first_slot, slot_limit) and bins them into its own entries.
+struct SetupWorker {
+  ScreenVertices clipped;  // the polygon of the triangle being clipped
+  FrameStats stats;
+  std::size_t first_slot = 0, slot_limit = 0, used = 0;  // used: its slots end
+  bool overflow = false;   // clipping needed more slots than its run has triangles
+  std::exception_ptr failure;
 };
 
 }  // namespace specula::raster

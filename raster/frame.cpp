@@ -72,7 +72,6 @@ Frame::Frame(const FrameDesc& desc) : state_(std::make_unique<State>()) {
   s.tiles_x = (s.viewport.width + kTileSize - 1) / kTileSize;
   s.tiles_y = (s.viewport.height + kTileSize - 1) / kTileSize;
   s.bins.start.assign(static_cast<std::size_t>(s.num_tiles()) + 1, 0);
-  s.bin_entries.count.assign(static_cast<std::size_t>(s.num_tiles()), 0);
 }
 
 Frame::~Frame() = default;

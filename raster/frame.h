@@ -158,6 +158,20 @@ ShaderCalls shader_calls(const Shader& shader) {
   return calls;
 }
 
+// Threads for Frame::prepare(): run(pool, job, call) calls call(job, w) once for every worker w in
+// [0, count), all at once (a pool's workers, the calling thread among them), and returns when
+// all have returned; `call` does not throw. The default: the calling thread alone.
+struct SetupThreads {
+  int count = 1;
+  const void* pool = nullptr;
+  void (*run)(const void* pool, const void* job, void (*call)(const void* job, int worker)) = nullptr;
+  template <class Job>
+  void operator()(const Job& job) const {
+    if (count <= 1 || run == nullptr) return job(0);
+    run(pool, &job, [](const void* j, int w) { (*static_cast<const Job*>(j))(w); });
+  }
+};
+
 // One frame: describe it, add draws, prepare() (stage 1), then render its tiles (stages 2-4).
 // Errors (bad sizes, ssaa, num_varyings, a draw of more than 2^31 - 1 vertices, varyings array
 // too short) throw std::invalid_argument
@@ -174,7 +188,10 @@ class Frame {
   // can serve a render loop without reallocating.
   void reset();
   void add_draw(const DrawInput& draw);  // keeps the spans until prepare()
-  void prepare();                        // stage 1 for every draw added since construction
+  // Stage 1 for every draw added since construction (or the last prepare()), split over
+  // `threads`: the same triangles in every bin, in submission order (so the same bytes), for any
+  // count.
+  void prepare(const SetupThreads& threads = {});
 
   int tiles_x() const;
   int tiles_y() const;

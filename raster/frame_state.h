@@ -38,7 +38,9 @@ struct Frame::State {
   FrameStats stats;
   // prepare()'s working arrays, kept between draws and frames for their capacity.
   SetupScratch setup_scratch;
-  BinEntries bin_entries;
+  std::vector<std::size_t> vertex_base;  // per pending draw, its first vertex in setup_scratch
+  std::vector<SetupWorker> setup_workers;
+  std::vector<BinEntries> bin_entries;   // per setup worker
 };
 
 }  // namespace specula::raster

@@ -37,11 +37,13 @@ float distance_to_box(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
 // light i (an error e in S moves a linear channel by at most e times this). lo, hi: scratch for
 // the instances' world bounds.
 void specular_scale_per_material(const Scene& scene, const std::vector<ShadingLight>& lights,
-                                 std::vector<glm::vec3>& lo, std::vector<glm::vec3>& hi,
-                                 std::vector<double>& scale) {
+                                 const std::vector<Bounds>* bounds, std::vector<glm::vec3>& lo,
+                                 std::vector<glm::vec3>& hi, std::vector<double>& scale) {
   lo.assign(scene.instances.size(), glm::vec3(std::numeric_limits<float>::max()));
   hi.assign(scene.instances.size(), glm::vec3(-std::numeric_limits<float>::max()));
-  for (size_t i = 0; i < scene.instances.size(); ++i) {
+  for (size_t i = 0; bounds && i < scene.instances.size(); ++i)
+    lo[i] = (*bounds)[i].min, hi[i] = (*bounds)[i].max;
+  for (size_t i = 0; !bounds && i < scene.instances.size(); ++i) {
     const Instance& inst = scene.instances[i];
     for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
       const glm::vec3 w = glm::vec3(inst.world * glm::vec4(p, 1.0f));
@@ -100,8 +102,9 @@ const cosn::Prepared& CosnChooser::prepared(const cosn::Method& method, double n
 }
 
 void CosnChooser::choose(const Scene& scene, const FrameOptions& options,
-                         const std::vector<ShadingLight>& lights, ChosenMethods& out) {
-  specular_scale_per_material(scene, lights, lo_, hi_, scale_);
+                         const std::vector<ShadingLight>& lights, ChosenMethods& out,
+                         const std::vector<Bounds>* instance_bounds) {
+  specular_scale_per_material(scene, lights, instance_bounds, lo_, hi_, scale_);
   static const std::vector<const cosn::Method*> candidates = methods_by_cost();
   const cosn::Method* exact = cosn::find_method("exact");
   out.choices.resize(scene.materials.size());

@@ -45,9 +45,11 @@ struct ChosenMethods {
 class CosnChooser {
  public:
   // Fills `out` (reusing its capacity). `lights` are the scene's lights prepared with the
-  // frame's exposure (prepare_frame_lights).
+  // frame's exposure (prepare_frame_lights). `instance_bounds`, when given: per instance, the
+  // world bounds of its vertices (the vertex pass's), instead of transforming them here.
   void choose(const Scene& scene, const FrameOptions& options,
-              const std::vector<ShadingLight>& lights, ChosenMethods& out);
+              const std::vector<ShadingLight>& lights, ChosenMethods& out,
+              const std::vector<Bounds>* instance_bounds = nullptr);
 
  private:
   const cosn::Prepared& prepared(const cosn::Method& method, double n);

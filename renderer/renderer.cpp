@@ -166,7 +166,7 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
 
   try {
     to_frame_options(options, width, height, st.pool->size(), st.frame_options);
-    st.frame.prepare(scene, st.frame_options);
+    st.frame.prepare(scene, st.frame_options, st.pool.get());
     raster::Target target;
     target.format = view.format == PixelFormat::rgba8_srgb ? raster::Target::Format::rgba8_srgb
                                                            : raster::Target::Format::rgba32f_linear;

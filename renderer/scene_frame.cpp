@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -64,7 +65,47 @@ SceneFrame& SceneFrame::operator=(SceneFrame&&) noexcept = default;
 
 int SceneFrame::tile_rows_in_pixels() const { return raster::kTileSize / frame_->desc().ssaa; }
 
-void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
+namespace {
+
+// The frame's setup threads: the pool's workers.
+raster::SetupThreads setup_threads(WorkerPool* pool) {
+  raster::SetupThreads threads;
+  if (pool == nullptr) return threads;
+  threads.count = pool->size();
+  threads.pool = pool;
+  threads.run = [](const void* p, const void* job, void (*call)(const void* job, int worker)) {
+    const_cast<WorkerPool*>(static_cast<const WorkerPool*>(p))->run([&](int w) { call(job, w); });
+  };
+  return threads;
+}
+
+// Part `part` of `parts` of [0, n).
+size_t part_begin(size_t n, int part, int parts) {
+  return n * static_cast<size_t>(part) / static_cast<size_t>(parts);
+}
+
+// What the cos^n choice starts an instance's bounds from (renderer/cosn_choice.cpp).
+Bounds no_bounds() {
+  Bounds b;
+  b.min = glm::vec3(std::numeric_limits<float>::max());
+  b.max = glm::vec3(-std::numeric_limits<float>::max());
+  return b;
+}
+
+// World bounds of vertices [begin, end) of an instance that is not drawn (the cos^n choice
+// counts it all the same).
+void widen_by_world_positions(const Mesh& mesh, const glm::mat4& world, size_t begin, size_t end,
+                              Bounds& b) {
+  for (size_t v = begin; v < end; ++v) {
+    const glm::vec3 w = glm::vec3(world * glm::vec4(mesh.positions[v], 1.0f));
+    b.min = glm::min(b.min, w);
+    b.max = glm::max(b.max, w);
+  }
+}
+
+}  // namespace
+
+void SceneFrame::prepare(const Scene& scene, const FrameOptions& options, WorkerPool* pool) {
   const Clock::time_point start = Clock::now();
   validate_frame_options(scene, options);
   check_scene_indices(scene);
@@ -81,15 +122,6 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   if (rebuild_position)
     shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
                                     options.height * options.ssaa);
-  chooser_.choose(scene, options, shader.lights, chosen_);
-  shader.materials.clear();
-  for (size_t m = 0; m < scene.materials.size(); ++m) {
-    ShadingMaterial material =
-        prepare_material(scene.materials[m], scene.ambient, options.overrides, chosen_.prepared[m]);
-    if (chosen_.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
-      skip_specular_at_or_below(material, chosen_.choices[m].skip_below);
-    shader.materials.push_back(material);
-  }
 
   raster::FrameDesc desc;
   desc.width = options.width;
@@ -108,13 +140,68 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   result.vertex_seconds = result.wall_seconds = 0;
   result.width = options.width;
   result.height = options.height;
+
+  // The draws (one per instance not wholly discarded) and their vertex arrays sized, on this
+  // thread; then the vertex pass split over the pool, every worker a part of every instance.
+  const Clock::time_point vertex_start = Clock::now();
+  const size_t num_instances = scene.instances.size();
+  vertices_.resize(num_instances);
+  transforms_.resize(num_instances);
+  drawn_.resize(num_instances);
+  shader.draws.clear();
+  size_t total_vertices = 0;
+  for (size_t i = 0; i < num_instances; ++i) {
+    const Instance& inst = scene.instances[i];
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    const Material& mat = scene.materials[mesh.material];
+    transforms_[i] = instance_transform(inst.world, clip_from_object(camera, inst));
+    total_vertices += mesh.positions.size();
+    const bool mask = mat.alpha_mode == AlphaMode::mask;
+    drawn_[i] = !(mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff);  // all discarded
+    if (drawn_[i]) size_instance_vertices(mesh, shader.layout, vertices_[i]);
+  }
+  constexpr size_t kVerticesPerWorker = 4096;  // fewer are not worth waking a thread for
+  const int workers = pool == nullptr ? 1
+                      : static_cast<int>(std::min<size_t>(pool->size(),
+                                                          std::max<size_t>(1, total_vertices / kVerticesPerWorker)));
+  part_bounds_.assign(static_cast<size_t>(workers) * num_instances, no_bounds());
+  const auto vertex_job = [&](int w) {
+    if (w >= workers) return;
+    for (size_t i = 0; i < num_instances; ++i) {
+      const Mesh& mesh = scene.meshes[scene.instances[i].mesh];
+      const size_t n = mesh.positions.size();
+      const size_t b = part_begin(n, w, workers), e = part_begin(n, w + 1, workers);
+      Bounds& bounds = part_bounds_[static_cast<size_t>(w) * num_instances + i];
+      if (drawn_[i])
+        transform_vertices(mesh, transforms_[i], shader.layout, b, e, vertices_[i], bounds);
+      else
+        widen_by_world_positions(mesh, transforms_[i].world, b, e, bounds);
+    }
+  };
+  if (workers == 1) vertex_job(0);
+  else pool->run(vertex_job);
+  instance_bounds_.assign(num_instances, no_bounds());
+  for (int w = 0; w < workers; ++w)
+    for (size_t i = 0; i < num_instances; ++i) {
+      const Bounds& part = part_bounds_[static_cast<size_t>(w) * num_instances + i];
+      instance_bounds_[i].min = glm::min(instance_bounds_[i].min, part.min);
+      instance_bounds_[i].max = glm::max(instance_bounds_[i].max, part.max);
+    }
+
+  chooser_.choose(scene, options, shader.lights, chosen_, &instance_bounds_);
+  shader.materials.clear();
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    ShadingMaterial material =
+        prepare_material(scene.materials[m], scene.ambient, options.overrides, chosen_.prepared[m]);
+    if (chosen_.choices[m].skip_below > material.cosn.zero_below)  // auto's tail
+      skip_specular_at_or_below(material, chosen_.choices[m].skip_below);
+    shader.materials.push_back(material);
+  }
   result.materials.resize(chosen_.choices.size());
   std::copy(chosen_.choices.begin(), chosen_.choices.end(), result.materials.begin());
 
-  const Clock::time_point vertex_start = Clock::now();
-  vertices_.resize(scene.instances.size());
-  shader.draws.clear();
-  for (size_t i = 0; i < scene.instances.size(); ++i) {
+  for (size_t i = 0; i < num_instances; ++i) {
+    if (!drawn_[i]) continue;
     const Instance& inst = scene.instances[i];
     const Mesh& mesh = scene.meshes[inst.mesh];
     const Material& mat = scene.materials[mesh.material];
@@ -123,11 +210,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     d.flip_back_normals = mat.double_sided;
     d.alpha = mat.alpha;
     d.alpha_cutoff = mat.alpha_cutoff;
-    const bool mask = mat.alpha_mode == AlphaMode::mask;
-    if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
-    d.discard_by_alpha = mask && !mesh.colors.empty();
-    transform_instance(mesh, inst.world, clip_from_object(camera, inst), shader.layout,
-                       vertices_[i]);
+    d.discard_by_alpha = mat.alpha_mode == AlphaMode::mask && !mesh.colors.empty();
     raster::DrawInput draw;
     draw.positions = vertices_[i].clip;
     draw.varyings = vertices_[i].varyings;
@@ -140,7 +223,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     frame_->add_draw(draw);
   }
   result.vertex_seconds = seconds_since(vertex_start);
-  frame_->prepare();
+  frame_->prepare(setup_threads(pool));
   result.stats = frame_->stats();
   result.wall_seconds = seconds_since(start);
 }
@@ -193,9 +276,15 @@ DrawResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, Tile
 }
 
 PreparedScene::PreparedScene(const Scene& scene, const FrameOptions& options) {
-  frame_.prepare(scene, options);
-  pool_ = std::make_unique<WorkerPool>(
-      std::min(options.threads, std::max(frame_.frame().num_tiles(), 1)));
+  // As many workers as the frame has tiles, at most (the tile count checked only for a valid size).
+  const auto tiles = [](int pixels, int ssaa) {
+    return std::max(1, (pixels * ssaa + raster::kTileSize - 1) / raster::kTileSize);
+  };
+  const bool sized = options.width >= 1 && options.height >= 1 && options.width <= raster::kMaxViewport &&
+                     options.height <= raster::kMaxViewport && options.ssaa >= 1 && options.ssaa <= 4;
+  const int num_tiles = sized ? tiles(options.width, options.ssaa) * tiles(options.height, options.ssaa) : 1;
+  pool_ = std::make_unique<WorkerPool>(std::max(1, std::min(options.threads, num_tiles)));
+  frame_.prepare(scene, options, pool_.get());
 }
 
 RenderResult PreparedScene::render(const raster::Target& target) const {

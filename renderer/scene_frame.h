@@ -53,8 +53,10 @@ class SceneFrame {
   SceneFrame(SceneFrame&&) noexcept;
   SceneFrame& operator=(SceneFrame&&) noexcept;
 
-  // Stage 1. Throws std::invalid_argument on bad options or scene indices; nothing is kept then.
-  void prepare(const Scene& scene, const FrameOptions& options);
+  // Stage 1, the vertex pass, triangle setup and binning split over the workers of `pool` (null:
+  // this thread alone; the bytes are the same for any pool). Throws std::invalid_argument on bad
+  // options or scene indices; nothing is kept then.
+  void prepare(const Scene& scene, const FrameOptions& options, WorkerPool* pool = nullptr);
 
   // Stages 2-4 for the tiles of `rows` into `target`, on every worker of `pool`. Stops between
   // tiles once `cancel` reads true (DrawResult::cancelled). Not to be called concurrently on one
@@ -75,6 +77,10 @@ class SceneFrame {
   ChosenMethods chosen_;
   std::optional<raster::Frame> frame_;
   std::vector<InstanceVertices> vertices_;
+  std::vector<InstanceTransform> transforms_;  // per instance
+  std::vector<char> drawn_;                    // per instance: not wholly discarded
+  std::vector<Bounds> part_bounds_;            // per worker and instance, world bounds
+  std::vector<Bounds> instance_bounds_;        // per instance (for the cos^n choice)
   std::unique_ptr<Workers> workers_;  // per-worker tile scratch, reused
   RenderResult prepared_;
 };

@@ -5,18 +5,31 @@
 
 namespace specula {
 
-void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
-                        const VaryingLayout& layout, InstanceVertices& out) {
-  const int num_varyings = layout.count;
-  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
+InstanceTransform instance_transform(const glm::mat4& world, const glm::mat4& clip_matrix) {
+  return {world, clip_matrix, glm::inverseTranspose(glm::mat3(world))};
+}
+
+void size_instance_vertices(const Mesh& mesh, const VaryingLayout& layout, InstanceVertices& out) {
   const size_t count = mesh.positions.size();
   out.clip.resize(count);
-  out.varyings.resize(count * num_varyings);
-  for (size_t v = 0; v < count; ++v) {
+  out.varyings.resize(count * layout.count);
+}
+
+void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
+                        const VaryingLayout& layout, std::size_t begin, std::size_t end,
+                        InstanceVertices& out, Bounds& bounds) {
+  const int num_varyings = layout.count;
+  const glm::mat4& world = transform.world;
+  const glm::mat4& clip_matrix = transform.clip_matrix;
+  const glm::mat3& normal_matrix = transform.normal_matrix;
+  glm::vec3 lo = bounds.min, hi = bounds.max;
+  for (size_t v = begin; v < end; ++v) {
     const glm::vec4 p(mesh.positions[v], 1.0f);
     out.clip[v] = clip_matrix * p;
     float* o = &out.varyings[v * num_varyings];
     const glm::vec3 w = glm::vec3(world * p);
+    lo = glm::min(lo, w);
+    hi = glm::max(hi, w);
     const glm::vec3 n = normal_matrix * mesh.normals[v];
     if (layout.position >= 0)
       o[layout.position + 0] = w.x, o[layout.position + 1] = w.y, o[layout.position + 2] = w.z;
@@ -27,6 +40,15 @@ void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat
       o[layout.color + 3] = c.a;
     }
   }
+  bounds.min = lo, bounds.max = hi;
+}
+
+void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
+                        const VaryingLayout& layout, InstanceVertices& out) {
+  size_instance_vertices(mesh, layout, out);
+  Bounds bounds;
+  transform_vertices(mesh, instance_transform(world, clip_matrix), layout, 0,
+                     mesh.positions.size(), out, bounds);
 }
 
 }  // namespace specula

@@ -1,9 +1,12 @@
 // The vertex pass: an instance's mesh to clip-space positions and the varyings of
-// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour).
+// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour), and
+// the world-space bounds of the vertices it transformed. Split into ranges of vertices so that
+// several threads can share an instance.
 #pragma once
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <vector>
 
 #include "renderer/scene_shader.h"
@@ -18,7 +21,25 @@ struct InstanceVertices {
   std::vector<float> varyings;  // layout.count per vertex
 };
 
-// Fills `out` for every vertex of `mesh`: clip = clip_matrix * p, varyings per `layout`.
+// What the vertex pass needs of an instance besides its mesh.
+struct InstanceTransform {
+  glm::mat4 world{1.0f};
+  glm::mat4 clip_matrix{1.0f};    // clip from object (clip_from_object)
+  glm::mat3 normal_matrix{1.0f};  // inverse-transpose of world's upper 3x3
+};
+InstanceTransform instance_transform(const glm::mat4& world, const glm::mat4& clip_matrix);
+
+// Sizes `out` for every vertex of `mesh` (allocates only beyond its capacity).
+void size_instance_vertices(const Mesh& mesh, const VaryingLayout& layout, InstanceVertices& out);
+
+// Vertices [begin, end) of `mesh` into `out` (sized by size_instance_vertices):
+// clip = clip_matrix * p, varyings per `layout`. Widens `bounds` by their world positions
+// (world * p in float, as world_bounds(scene) computes them).
+void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
+                        const VaryingLayout& layout, std::size_t begin, std::size_t end,
+                        InstanceVertices& out, Bounds& bounds);
+
+// Every vertex of `mesh`: size_instance_vertices, then transform_vertices over all.
 void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
                         const VaryingLayout& layout, InstanceVertices& out);
 

@@ -74,7 +74,7 @@ void WorkerPool::run_on_executor(JobRef job) {
     JobRef job;
     std::atomic<int> next_worker{1};
     int pending;
-  } shared{this, job, {}, size_ - 1};
+  } shared{this, job, {1}, size_ - 1};  // {} would value-initialise next_worker to 0
   Shared* sp = &shared;
   for (int i = 1; i < size_; ++i) {
     executor_->submit([sp] {

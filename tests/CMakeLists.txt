@@ -15,7 +15,7 @@ target_compile_definitions(specula_test_support PUBLIC
 # when it runs several threads and `models` when it reads the shared sample models.
 set(SPECULA_SLOW_TESTS test_cosn_accuracy test_cosn_cli test_cosn_contract test_cosn_fit_script
                        test_cosn_report_cli test_profile_cli test_render_cli)
-set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli)
+set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli test_thread_determinism)
 set(SPECULA_MODELS_TESTS test_cosn_auto test_gltf_cli test_gltf_models test_gltf_render
                          test_render_models)
 
