@@ -23,6 +23,42 @@ namespace {
 
 constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
 
+// The lanes of `active` whose triangle cannot cover a sample: its sample box (setup's, clamped to
+// the grid) holds exactly one sample centre, and the rasterizer's own edge test (winding
+// normalised, top-left rule, triangle_setup.h) fails there. Most triangles of a mesh finer than
+// the sample grid are such; dropping them before setup changes no pixel. Exact in int32: a box of
+// one centre means every vertex lies within 512 (24.8 units) of it.
+M8 covers_no_sample(const SetupRecords& r, M8 active, const Viewport& viewport) {
+  I8 X[3], Y[3];
+  for (int k = 0; k < 3; ++k) X[k] = as_int(r.vertex[k][0]), Y[k] = as_int(r.vertex[k][1]);
+  const I8 x_begin = max(I8(0), (min(X[0], min(X[1], X[2])) + I8(127)) >> kSubpixelBits);
+  const I8 x_end = min(I8(viewport.width), ((max(X[0], max(X[1], X[2])) - I8(128)) >> kSubpixelBits) + I8(1));
+  const I8 y_begin = max(I8(0), (min(Y[0], min(Y[1], Y[2])) + I8(127)) >> kSubpixelBits);
+  const I8 y_end = min(I8(viewport.height), ((max(Y[0], max(Y[1], Y[2])) - I8(128)) >> kSubpixelBits) + I8(1));
+  const M8 one = active & (x_end - x_begin == I8(1)) & (y_end - y_begin == I8(1));
+  if (none(one)) return one;
+  // Vertices relative to the sample centre; 0 in the other lanes, so no product can overflow.
+  const I8 cx = (x_begin << kSubpixelBits) + I8(128), cy = (y_begin << kSubpixelBits) + I8(128);
+  I8 dx[3], dy[3];
+  for (int k = 0; k < 3; ++k) dx[k] = select(one, X[k] - cx, I8(0)), dy[k] = select(one, Y[k] - cy, I8(0));
+  const I8 area = (dx[1] - dx[0]) * (dy[2] - dy[0]) - (dx[2] - dx[0]) * (dy[1] - dy[0]);
+  const M8 negative = area < I8(0);
+  for (I8* v : {dx, dy}) {
+    const I8 v1 = select(negative, v[2], v[1]), v2 = select(negative, v[1], v[2]);
+    v[1] = v1, v[2] = v2;
+  }
+  M8 covered = area != I8(0);  // zero area: setup culls it
+  for (int k = 0; k < 3; ++k) {
+    const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
+    const I8 a = dy[i] - dy[j], b = dx[j] - dx[i];
+    const M8 top_left = (a > I8(0)) | ((a == I8(0)) & (b > I8(0)));
+    // E at the centre: a (X - Xi) + b (Y - Yi) - bias, with X - Xi = -dx[i].
+    const I8 e = I8(0) - (a * dx[i] + b * dy[i]) - select(top_left, I8(0), I8(1));
+    covered &= e >= I8(0);
+  }
+  return andnot(one, covered);
+}
+
 // Stage 1 for a run of one draw's triangles, eight at a time, straight into the frame's arrays at
 // the worker's next slots and into the worker's bin entries.
 class DrawSetup {
@@ -104,6 +140,7 @@ class DrawSetup {
   void emit(const SetupVertices& vertices, const SetupRecords& records, I8 i0, I8 i1, I8 i2, M8 active) {
     const int candidates = count(active);
     if (candidates == 0 || w_.overflow) return;
+    if (cull_empty_) active = andnot(active, covers_no_sample(records, active, s_.viewport));
     std::size_t& used = w_.used;
     if (used + candidates > w_.slot_limit) {
       w_.overflow = true;
@@ -111,12 +148,16 @@ class DrawSetup {
     }
     if (used + candidates > s_.triangles.size()) grow(used + candidates);
     RasterTriangle* out = &s_.triangles[used];
+    if (none(active)) {
+      w_.stats.triangles_culled += candidates;
+      return;
+    }
     I8 box[2];
     const unsigned kept_bits = setup_triangles(vertices, records, i0, i1, i2, active, setup_,
                                                static_cast<uint32_t>(used), out,
                                                &s_.planes[used * stride_], box);
     const int kept = __builtin_popcount(kept_bits);
-    w_.stats.triangles_culled += candidates - kept;
+    w_.stats.triangles_culled += candidates - kept;  // by covers_no_sample or by setup
     w_.stats.triangles_rasterized += kept;
     if (kept == 0) return;
     std::fill_n(&s_.slot_draw[used], kept, setup_.draw);
@@ -174,6 +215,7 @@ class DrawSetup {
   TileBinner binner_;
   const int nv_, stride_;
   const SetupDraw setup_;
+  const bool cull_empty_ = s_.cull_uncovering;
 };
 
 // Part `part` of `parts` of [0, n), boundaries on multiples of 8 (whole lane batches).

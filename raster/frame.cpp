@@ -91,6 +91,7 @@ void Frame::reset() {
   std::fill(s.bins.start.begin(), s.bins.start.end(), 0);
   s.stats = FrameStats{};
 }
+void Frame::set_cull_uncovering(bool on) { state_->cull_uncovering = on; }
 int Frame::tiles_x() const { return state_->tiles_x; }
 int Frame::tiles_y() const { return state_->tiles_y; }
 std::size_t Frame::num_draws() const { return state_->draws.size(); }

@@ -102,7 +102,8 @@ struct Target {
 struct FrameStats {
   uint64_t triangles_in = 0;          // submitted
   uint64_t triangles_invalid = 0;     // index out of range, NaN/inf position, w <= 0 after clipping
-  uint64_t triangles_culled = 0;      // back/front face, zero area, outside the view or off screen
+  uint64_t triangles_culled = 0;      // back/front face, zero area, outside the view, off screen or
+                                      // covering no sample
   uint64_t triangles_clipped = 0;     // needed near/far or guard-band clipping
   uint64_t triangles_rasterized = 0;  // set up and binned (clipped pieces count one each)
   uint64_t samples_depth_passed = 0;  // depth-test passes (> samples visible means overdraw)
@@ -188,6 +189,9 @@ class Frame {
   // can serve a render loop without reallocating.
   void reset();
   void add_draw(const DrawInput& draw);  // keeps the spans until prepare()
+  // Whether prepare() drops, before setup, the triangles whose sample box holds one sample
+  // centre that they do not cover (on by default; off only to show that no pixel changes).
+  void set_cull_uncovering(bool on);
   // Stage 1 for every draw added since construction (or the last prepare()), split over
   // `threads`: the same triangles in every bin, in submission order (so the same bytes), for any
   // count.

@@ -35,6 +35,7 @@ struct Frame::State {
   UninitializedVector<RasterTriangle> triangles;  // by slot
   TileBins bins;  // per tile, the slots of its triangles (binning.h)
   int num_tiles() const { return tiles_x * tiles_y; }
+  bool cull_uncovering = true;  // Frame::set_cull_uncovering
   FrameStats stats;
   // prepare()'s working arrays, kept between draws and frames for their capacity.
   SetupScratch setup_scratch;
