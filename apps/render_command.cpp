@@ -14,17 +14,13 @@
 #include "apps/output_path.h"
 #include "apps/scene_argument.h"
 #include "renderer/scene_frame.h"
+#include "renderer/worker_pool.h"
 #include "scene/builtin_scenes.h"
 #include "scene/scene_summary.h"
 #include "shading/cosn/cosn.h"
 
 namespace specula::cli {
 namespace {
-
-int hardware_threads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n < 1024 ? n : 1024);
-}
 
 struct RenderArgs {
   std::string scene = "default";
@@ -37,7 +33,7 @@ struct RenderArgs {
   bool has_shininess = false;  // --shininess given
   int camera = -1;
   int scene_index = -1;
-  int threads = hardware_threads();  // every core, as the library's Renderer by default
+  int threads = usable_cpus();  // the CPUs this process may run on, as the library's Renderer
   int ssaa = 1;
   double exposure = 1.0;
   bool info = false;

@@ -18,6 +18,11 @@
 //                 schlick, ceiling = pow-float / no highlight; each pass's fastest frame, the
 //                 least disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of a
 //                 sphere's visible half, ns per eight lanes (the shader without interpolation)
+//                 prepare/ of sphere:1000000 and large at 1280x720 with 1 and 2 threads: stage
+//                 1 alone of a warm frame (one SceneFrame prepared again and again on a pool),
+//                 counters vertex_ns_per_vertex_core (vertex pass time x threads / vertices) and
+//                 setup_ns_per_triangle_core (triangle setup and binning time x threads /
+//                 submitted triangles)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
 //                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
@@ -126,6 +131,31 @@ void run_frame(benchmark::State& state, Config c, bool redraw) {
   for (const MaterialChoice& m : last.materials)
     if (methods.find(m.method) == std::string::npos) methods += (methods.empty() ? "" : ",") + m.method;
   state.SetLabel("cosn=" + methods);
+}
+
+// prepare/...: stage 1 of a warm frame, the vertex pass and triangle setup + binning, on a pool of
+// `threads` workers; per core = time x threads (the work that one core's time would buy).
+void run_prepare(benchmark::State& state, Config c, int threads) {
+  const Scene& scene = cached_scene(c.scene, c.lights);
+  FrameOptions o = options_of(c);
+  o.threads = threads;
+  WorkerPool pool(threads);
+  SceneFrame frame;
+  frame.prepare(scene, o, &pool);  // the first frame allocates and faults in the arrays
+  double vertex = 0, setup = 0;
+  for (auto _ : state) {
+    frame.prepare(scene, o, &pool);
+    vertex += frame.prepared().vertex_seconds;
+    setup += frame.prepared().stats.setup_seconds;
+  }
+  double vertices = 0;
+  for (const Instance& inst : scene.instances) vertices += static_cast<double>(scene.meshes[inst.mesh].positions.size());
+  const double frames = static_cast<double>(state.iterations());
+  const double triangles = static_cast<double>(frame.prepared().stats.triangles_in);
+  state.counters["vertex_ns_per_vertex_core"] = vertex * 1e9 * threads / (frames * vertices);
+  state.counters["setup_ns_per_triangle_core"] = setup * 1e9 * threads / (frames * triangles);
+  state.counters["vertex_ms"] = vertex * 1e3 / frames;
+  state.counters["setup_ms"] = setup * 1e3 / frames;
 }
 
 void add(const Config& c, bool redraw = false) {
@@ -263,6 +293,15 @@ int main(int argc, char** argv) {
           for (const char* cosn : {"pow-float", "auto", "schlick"})
             add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
   }
+  for (const char* scene : {"sphere:1000000", "large"})
+    for (int threads : {1, 2}) {
+      const std::string name = std::string("prepare/") + scene + "/1280x720/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(name.c_str(), run_prepare,
+                                   Config{scene, 1280, 720, 4, 32.0f, ShadingModel::blinn, "auto"},
+                                   threads)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
   for (const char* scene : {"default", "large"})
     for (int lights : {1, 4})
       for (float n : {32.0f, 1000.0f}) {

@@ -15,11 +15,6 @@
 namespace specula {
 namespace {
 
-int hardware_threads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(std::min(n, 1024u));
-}
-
 // Public options -> the frame's, into `out` (assigned member by member, so that its strings and
 // vectors keep their capacity from frame to frame).
 void to_frame_options(const RenderOptions& in, int width, int height, int threads,
@@ -103,9 +98,9 @@ Renderer::Renderer(const RendererOptions& options) : state_(std::make_unique<Sta
         state_->pool = std::make_unique<WorkerPool>(*options.executor);
     } else if (options.threads < 0 || options.threads > 1024) {
       state_->status = Error{"threads " + std::to_string(options.threads) +
-                             " is outside 0..1024 (0: every hardware thread)"};
+                             " is outside 0..1024 (0: every CPU this process may run on)"};
     } else {
-      state_->pool = std::make_unique<WorkerPool>(options.threads == 0 ? hardware_threads()
+      state_->pool = std::make_unique<WorkerPool>(options.threads == 0 ? usable_cpus()
                                                                        : options.threads);
     }
   } catch (const std::system_error& e) {

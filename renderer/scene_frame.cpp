@@ -188,6 +188,8 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options, Worker
       instance_bounds_[i].max = glm::max(instance_bounds_[i].max, part.max);
     }
 
+  result.vertex_seconds = seconds_since(vertex_start);
+
   chooser_.choose(scene, options, shader.lights, chosen_, &instance_bounds_);
   shader.materials.clear();
   for (size_t m = 0; m < scene.materials.size(); ++m) {
@@ -222,7 +224,6 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options, Worker
     shader.draws.push_back(d);
     frame_->add_draw(draw);
   }
-  result.vertex_seconds = seconds_since(vertex_start);
   frame_->prepare(setup_threads(pool));
   result.stats = frame_->stats();
   result.wall_seconds = seconds_since(start);

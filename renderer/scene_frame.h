@@ -26,7 +26,7 @@ namespace specula {
 
 struct RenderResult {
   raster::FrameStats stats;       // counters; stage times are summed over threads
-  double vertex_seconds = 0;      // vertex transform (part of "setup" in reports)
+  double vertex_seconds = 0;      // the vertex pass, wall time (part of "setup" in reports)
   double wall_seconds = 0;        // the whole call
   std::vector<MaterialChoice> materials;
   int width = 0, height = 0;

@@ -1,11 +1,23 @@
 // The renderer's persistent worker threads (see renderer/worker_pool.h).
 #include "renderer/worker_pool.h"
 
+#include <sched.h>
+
+#include <algorithm>
 #include <atomic>
 
 #include "shading/lanes.h"
 
 namespace specula {
+
+int usable_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  int n = 0;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) n = CPU_COUNT(&set);
+  if (n < 1) n = static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(n, 1, 1024);
+}
 
 WorkerPool::WorkerPool(int size) : size_(size < 1 ? 1 : size) {
   threads_.reserve(size > 1 ? size - 1 : 0);

@@ -23,6 +23,10 @@
 
 namespace specula {
 
+// The CPUs this process may run on (sched_getaffinity: a taskset or cgroup limit counts, unlike
+// std::thread::hardware_concurrency), in [1, 1024]: the default thread count.
+int usable_cpus();
+
 class WorkerPool {
  public:
   // `size` workers in all, the calling thread included (size - 1 threads are started); >= 1.

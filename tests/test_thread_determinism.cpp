@@ -7,6 +7,8 @@
 // 1M-triangle sphere.
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstdint>
@@ -170,6 +172,23 @@ TEST(ThreadDeterminism, AnExecutorThatRunsEachTaskInsideSubmitGivesTheSameBytes)
     ASSERT_TRUE(renderer.render(*scene, {}, view));
     EXPECT_EQ(one, rgba) << size;
   }
+}
+
+TEST(ThreadDeterminism, TheDefaultThreadCountIsTheCpusTheProcessMayRunOn) {
+  cpu_set_t saved;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &saved)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);  // this thread, as `taskset -c C` would
+  const int pinned = Renderer().threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(pinned, 1);
+  EXPECT_EQ(Renderer().threads(), CPU_COUNT(&saved));
 }
 
 TEST(ThreadDeterminism, TheMillionTriangleSphereGivesTheSameBytes) {

@@ -1,6 +1,6 @@
 // Rendering a Scene into memory the caller owns.
 //
-//   specula::Renderer renderer;                       // all hardware threads
+//   specula::Renderer renderer;                       // every CPU it may run on
 //   specula::Result<specula::Scene> scene = specula::builtin_scene("default");
 //   std::vector<uint32_t> pixels(1280 * 720);
 //   specula::ImageView view{pixels.data(), 1280, 720, 1280 * 4, specula::PixelFormat::rgba8_srgb};
@@ -55,7 +55,8 @@ struct Executor {
 };
 
 struct RendererOptions {
-  int threads = 0;                  // 0: every hardware thread; else 1..1024 (ignored with executor)
+  int threads = 0;  // 0: every CPU this process may run on (its affinity mask); else 1..1024
+                    // (ignored with an executor)
   std::optional<Executor> executor;  // when set, the renderer starts no thread of its own
 };
 
