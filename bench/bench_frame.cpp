@@ -18,11 +18,11 @@
 //                 schlick, ceiling = pow-float / no highlight; each pass's fastest frame, the
 //                 least disturbed one); and shader/: shade_phong_blinn alone on eight-lane batches of a
 //                 sphere's visible half, ns per eight lanes (the shader without interpolation)
-//                 prepare/ of sphere:1000000 and large at 1280x720 with 1 and 2 threads: stage
+//                 prepare/ of sphere:1000000, large and default at 1280x720 with 1 and 2 threads: stage
 //                 1 alone of a warm frame (one SceneFrame prepared again and again on a pool),
 //                 counters vertex_ns_per_vertex_core (vertex pass time x threads / vertices) and
 //                 setup_ns_per_triangle_core (triangle setup and binning time x threads /
-//                 submitted triangles)
+//                 submitted triangles), other_us (the rest of stage 1: the cos^n choice...)
 //   --full:       every combination of {default, large, sphere:1000, sphere:100000,
 //                 sphere:1000000} x {1280x720, 1920x1080} x {1, 4 lights} x {n 32, 1000} x
 //                 {phong, blinn} x {exact, pow-float, auto}, as frame/ and as redraw/ (960
@@ -142,11 +142,13 @@ void run_prepare(benchmark::State& state, Config c, int threads) {
   WorkerPool pool(threads);
   SceneFrame frame;
   frame.prepare(scene, o, &pool);  // the first frame allocates and faults in the arrays
-  double vertex = 0, setup = 0;
+  double vertex = 0, setup = 0, other = 0;
   for (auto _ : state) {
     frame.prepare(scene, o, &pool);
     vertex += frame.prepared().vertex_seconds;
     setup += frame.prepared().stats.setup_seconds;
+    other += frame.prepared().wall_seconds - frame.prepared().vertex_seconds -
+             frame.prepared().stats.setup_seconds;
   }
   double vertices = 0;
   for (const Instance& inst : scene.instances) vertices += static_cast<double>(scene.meshes[inst.mesh].positions.size());
@@ -156,6 +158,9 @@ void run_prepare(benchmark::State& state, Config c, int threads) {
   state.counters["setup_ns_per_triangle_core"] = setup * 1e9 * threads / (frames * triangles);
   state.counters["vertex_ms"] = vertex * 1e3 / frames;
   state.counters["setup_ms"] = setup * 1e3 / frames;
+  // The rest of stage 1: options, camera, lights, the cos^n choice (methods prepared once, then
+  // reused), materials.
+  state.counters["other_us"] = other * 1e6 / frames;
 }
 
 void add(const Config& c, bool redraw = false) {
@@ -293,7 +298,7 @@ int main(int argc, char** argv) {
           for (const char* cosn : {"pow-float", "auto", "schlick"})
             add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
   }
-  for (const char* scene : {"sphere:1000000", "large"})
+  for (const char* scene : {"sphere:1000000", "large", "default"})
     for (int threads : {1, 2}) {
       const std::string name = std::string("prepare/") + scene + "/1280x720/threads:" + std::to_string(threads);
       benchmark::RegisterBenchmark(name.c_str(), run_prepare,

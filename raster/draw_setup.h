@@ -37,8 +37,9 @@ struct SetupScratch {
 };
 
 // One setup thread's own state: it sets up a run of consecutive triangles into the frame's slots
-// [first_slot, slot_limit) and bins them into its own entries.
-struct SetupWorker {
+// [first_slot, slot_limit) and bins them into its own entries. A cache line of its own: its
+// counters change per batch.
+struct alignas(64) SetupWorker {
   ScreenVertices clipped;  // the polygon of the triangle being clipped
   FrameStats stats;
   std::size_t first_slot = 0, slot_limit = 0, used = 0;  // used: its slots end
