@@ -19,8 +19,8 @@
 // S = cosn(x, n) = x^n for x > 0 else 0, S = 0 where N·L <= 0, then the sRGB curve; GL rounds the
 // result to 8 bits. llvmpipe's pow is its own polynomial approximation.
 // The llvmpipe side uploads the vertex and index buffers once (as a GL program would); each
-// frame is clear, one draw per instance and glFinish (which also copies the frame into the
-// caller's buffer). The specula side calls Renderer::render once per frame, prepare included.
+// frame is clear, one draw per instance into a framebuffer object and glReadPixels into the
+// caller's buffer (specula's frame ends with the image in the caller's memory too). The specula side calls Renderer::render once per frame, prepare included.
 // --lights L keeps the first L lights of a scene (the sphere scenes are built with L lights).
 // Threads: specula renders with --threads T workers (the calling thread included); llvmpipe gets
 // LP_NUM_THREADS=T raster threads beside its calling thread. Pin both to the same T CPUs
@@ -216,11 +216,12 @@ void main() {
 
 // docs/design.md "The shading model"; light types 0 point, 1 directional, 2 spot
 // (specula::LightType).
-const char* kFragmentShader = R"(#version 330 core
+// NUM_LIGHTS is defined before it (a constant loop count: llvmpipe unrolls the light loop).
+const char* kFragmentShader = R"(
 in vec3 world_position;
 in vec3 world_normal;
 out vec4 color;
-uniform int num_lights;
+const int num_lights = NUM_LIGHTS;
 uniform int light_type[8];
 uniform vec3 light_radiance[8];
 uniform vec3 light_position[8];
@@ -280,9 +281,10 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* source) {
+GLuint compile(GLenum type, const char* source, const std::string& prefix = "") {
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
+  const char* parts[2] = {prefix.c_str(), source};
+  glShaderSource(s, 2, parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -302,16 +304,33 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!ctx) fail("OSMesaCreateContextAttribs failed (no GL 3.3 core context)");
-  std::vector<unsigned char> rgba(static_cast<size_t>(a.width) * a.height * 4);
-  if (!OSMesaMakeCurrent(ctx, rgba.data(), GL_UNSIGNED_BYTE, a.width, a.height))
-    fail("OSMesaMakeCurrent failed");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as specula writes
+  // The frame is drawn into a framebuffer object and read back with glReadPixels, not into
+  // OSMesa's own buffer: OSMesa copies that one out pixel by pixel on every glFinish, at a cost
+  // of tens of ms a frame that a program of its own would not pay.
+  unsigned char window[4];
+  if (!OSMesaMakeCurrent(ctx, window, GL_UNSIGNED_BYTE, 1, 1)) fail("OSMesaMakeCurrent failed");
   const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   if (renderer.find("llvmpipe") == std::string::npos) fail("the GL renderer is " + renderer);
+  GLuint fbo, buffers_rb[2];
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers(2, buffers_rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, buffers_rb[0]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, a.width, a.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers_rb[0]);
+  glBindRenderbuffer(GL_RENDERBUFFER, buffers_rb[1]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, a.width, a.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffers_rb[1]);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("incomplete framebuffer");
+  std::vector<unsigned char> rgba(static_cast<size_t>(a.width) * a.height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
 
   const GLuint program = glCreateProgram();
   glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader,
+                                  "#version 330 core\n#define NUM_LIGHTS " +
+                                      std::to_string(std::max<size_t>(scene.lights.size(), 1)) +
+                                      "\n"));
   glLinkProgram(program);
   GLint linked = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &linked);
@@ -328,7 +347,6 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
   specula::prepare_frame_lights(scene, fo, lights);
   if (lights.size() > kMaxLights) fail("more than 8 lights");
   const int nl = static_cast<int>(lights.size());
-  glUniform1i(loc("num_lights"), nl);
   for (int i = 0; i < nl; ++i) {
     const specula::ShadingLight& l = lights[i];
     auto at = [&](const char* name) {
@@ -413,10 +431,15 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
       glBindVertexArray(d.vao);
       glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
     }
-    glFinish();
+    // Into the caller's memory, as specula's resolve writes it (rows bottom-up: flipped below).
+    glReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   if (glGetError() != GL_NO_ERROR) fail("GL error");
+  const size_t row = static_cast<size_t>(a.width) * 4;
+  for (int y = 0; y < a.height / 2; ++y)
+    std::swap_ranges(rgba.begin() + y * row, rgba.begin() + (y + 1) * row,
+                     rgba.begin() + (a.height - 1 - y) * row);
   if (!a.image.empty()) write_pam(a.image, a.width, a.height, rgba);
   print_times("llvmpipe", ms);
   OSMesaDestroyContext(ctx);
