@@ -9,16 +9,18 @@
 #include <cstddef>
 #include <vector>
 
+#include "raster/default_init_allocator.h"
 #include "renderer/scene_shader.h"
 #include "scene/scene.h"
 
 namespace specula {
 
 // Clip-space positions and varyings of one instance; reused frame after frame (resize keeps the
-// capacity, so a second frame of the same topology allocates nothing).
+// capacity, so a second frame of the same topology allocates nothing). Not zeroed when they grow:
+// the vertex pass writes every element, so each page is first touched by the worker that fills it.
 struct InstanceVertices {
-  std::vector<glm::vec4> clip;
-  std::vector<float> varyings;  // layout.count per vertex
+  raster::UninitializedVector<glm::vec4> clip;
+  raster::UninitializedVector<float> varyings;  // layout.count per vertex
 };
 
 // What the vertex pass needs of an instance besides its mesh.
