@@ -72,7 +72,6 @@ Frame::Frame(const FrameDesc& desc) : state_(std::make_unique<State>()) {
   s.tiles_x = (s.viewport.width + kTileSize - 1) / kTileSize;
   s.tiles_y = (s.viewport.height + kTileSize - 1) / kTileSize;
   s.bins.start.assign(static_cast<std::size_t>(s.num_tiles()) + 1, 0);
-  s.bin_entries.count.assign(static_cast<std::size_t>(s.num_tiles()), 0);
 }
 
 Frame::~Frame() = default;
@@ -92,6 +91,7 @@ void Frame::reset() {
   std::fill(s.bins.start.begin(), s.bins.start.end(), 0);
   s.stats = FrameStats{};
 }
+void Frame::set_cull_uncovering(bool on) { state_->cull_uncovering = on; }
 int Frame::tiles_x() const { return state_->tiles_x; }
 int Frame::tiles_y() const { return state_->tiles_y; }
 std::size_t Frame::num_draws() const { return state_->draws.size(); }

@@ -35,10 +35,13 @@ struct Frame::State {
   UninitializedVector<RasterTriangle> triangles;  // by slot
   TileBins bins;  // per tile, the slots of its triangles (binning.h)
   int num_tiles() const { return tiles_x * tiles_y; }
+  bool cull_uncovering = true;  // Frame::set_cull_uncovering
   FrameStats stats;
   // prepare()'s working arrays, kept between draws and frames for their capacity.
   SetupScratch setup_scratch;
-  BinEntries bin_entries;
+  std::vector<std::size_t> vertex_base;  // per pending draw, its first vertex in setup_scratch
+  std::vector<SetupWorker> setup_workers;
+  std::vector<BinEntries> bin_entries;   // per setup worker
 };
 
 }  // namespace specula::raster

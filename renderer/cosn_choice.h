@@ -67,10 +67,13 @@ class CosnChooser {
  public:
   // Fills `out` (reusing its capacity). `lights` are the scene's lights prepared with the
   // frame's exposure (prepare_frame_lights). `shininess_ranges`: empty (every n uniform) or one
-  // per material; a --shininess override makes every n uniform.
+  // per material; a --shininess override makes every n uniform. `instance_bounds`, when given:
+  // per instance, the world bounds of its vertices (the vertex pass's), instead of transforming
+  // them here.
   void choose(const Scene& scene, const FrameOptions& options,
               const std::vector<ShadingLight>& lights, ChosenMethods& out,
-              std::span<const ShininessRange> shininess_ranges = {});
+              std::span<const ShininessRange> shininess_ranges = {},
+              const std::vector<Bounds>* instance_bounds = nullptr);
 
  private:
   const cosn::Prepared& prepared(const cosn::Method& method, double n);

@@ -73,20 +73,22 @@ TEST(FuzzRegressions, CosnAtATinyPositiveExponentKeepsItsCertifiedBound) {
   // of x^n between 0 and the smallest floats: its certified bound was 2.4e-7 where the error is
   // about 1.
   for (const double n : {1.6966188177615386e-307, 4.9406564584124654e-324, 1e-30, 0.01}) {
-  const std::vector<float> xs = {-0.74609375f, -0.0f, 0.0f, 1e-45f, 1.79366203e-43f, 1e-40f, 2.7689837e-38f,
-                                 1e-8f, 0.25f, 0.5f, 0.9f, 0.99f, 0.999f, 0.99999994f, 1.0f, 1.5f};
-  for (const cosn::MethodInfo& m : cosn::list_methods()) {
-    const auto p = cosn::prepare(m.name, n);
-    ASSERT_TRUE(p.ok()) << m.name << ": " << p.error();
-    std::vector<float> ys(xs.size());
-    ASSERT_TRUE(cosn::eval(*p, xs, ys).ok());
-    for (size_t i = 0; i < xs.size(); ++i) {
-      EXPECT_TRUE(ys[i] >= 0.0f && ys[i] <= 1.0f) << m.name << " x " << xs[i] << ": " << ys[i];
-      if (p->bound_kind() == cosn::BoundKind::certified && xs[i] >= 0.0f && xs[i] <= 1.0f)
-        EXPECT_LE(std::abs(double(ys[i]) - cosn::reference(xs[i], p->exponent())), p->bound())
-            << m.name << " n " << n << " x " << xs[i] << ": " << ys[i] << " bound " << p->bound();
+    const std::vector<float> xs = {-0.74609375f, -0.0f,  0.0f,  1e-45f,  1.79366203e-43f, 1e-40f,
+                                   2.7689837e-38f, 1e-8f, 0.25f, 0.5f,   0.9f,  0.99f,
+                                   0.999f,         0.99999994f, 1.0f,  1.5f};
+    for (const cosn::MethodInfo& m : cosn::list_methods()) {
+      const auto p = cosn::prepare(m.name, n);
+      ASSERT_TRUE(p.ok()) << m.name << ": " << p.error();
+      std::vector<float> ys(xs.size());
+      ASSERT_TRUE(cosn::eval(*p, xs, ys).ok());
+      for (size_t i = 0; i < xs.size(); ++i) {
+        EXPECT_TRUE(ys[i] >= 0.0f && ys[i] <= 1.0f) << m.name << " x " << xs[i] << ": " << ys[i];
+        if (p->bound_kind() == cosn::BoundKind::certified && xs[i] >= 0.0f && xs[i] <= 1.0f) {
+          EXPECT_LE(std::abs(double(ys[i]) - cosn::reference(xs[i], p->exponent())), p->bound())
+              << m.name << " n " << n << " x " << xs[i] << ": " << ys[i] << " bound " << p->bound();
+        }
+      }
     }
-  }
   }
 }
 
