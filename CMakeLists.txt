@@ -63,6 +63,8 @@ include(GNUInstallDirs)
 find_package(glm REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)   # glTF images (scene/image_decode.cpp)
+find_package(JPEG REQUIRED)
 
 # ---- the library --------------------------------------------------------------------------------
 # One concept per file: every .cpp under shading/, scene/, raster/, renderer/ belongs to the library.
@@ -79,7 +81,7 @@ target_include_directories(specula_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(specula_objects PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF specula_flags)
+target_link_libraries(specula_objects PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG specula_flags)
 # The CPU check must run on CPUs without AVX: compile it for the baseline ISA.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/shading/cpu_support.cpp
                             PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
@@ -117,7 +119,7 @@ foreach(kind static shared)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_link_libraries(${target} PUBLIC glm::glm Threads::Threads PRIVATE TinyGLTF::TinyGLTF)
+  target_link_libraries(${target} PUBLIC glm::glm Threads::Threads PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG)
   if(SPECULA_SANITIZE)
     target_link_options(${target} PUBLIC $<BUILD_INTERFACE:-fsanitize=${SPECULA_SANITIZE}>)
   endif()

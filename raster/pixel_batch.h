@@ -20,7 +20,7 @@ namespace specula::raster {
 
 // Attributes interpolated per vertex (world position, normal, colour, uv, ... as the pipeline
 // chooses). Their count is set per frame.
-inline constexpr int kMaxVaryings = 16;
+inline constexpr int kMaxVaryings = 20;
 
 struct PixelBatch {
   I8 x, y;            // sample position on the sample grid (pixel * ssaa + sub-sample; centre +0.5)

@@ -24,6 +24,43 @@ bool scene_has_vertex_colors(const Scene& scene) {
   return false;
 }
 
+// The uv sets and tangents the scene's textured materials read (none: the layout of an
+// untextured scene, unchanged).
+TextureNeeds texture_needs(const Scene& scene) {
+  TextureNeeds t;
+  for (const Instance& inst : scene.instances) {
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    const Material& m = scene.materials[mesh.material];
+    if (!m.has_textures()) continue;
+    for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture,
+                                    &m.normal_texture, &m.occlusion_texture, &m.emissive_texture}) {
+      if (!slot->used()) continue;
+      (slot->texcoord == 1 ? t.uv1 : t.uv0) = true;
+    }
+    if (m.normal_texture.used() && !mesh.tangents.empty()) t.tangents = true;
+  }
+  return t;
+}
+
+TexturedMaterial textured_material(const Material& m, glm::vec3 ambient_light,
+                                   const MaterialOverrides& o) {
+  TexturedMaterial t;
+  t.base = textured_slot(m.base_color_texture, m.base_color_texture.texture);
+  t.metallic_roughness = textured_slot(m.metallic_roughness_texture, m.metallic_roughness_texture.texture);
+  t.normal = textured_slot(m.normal_texture, m.normal_texture.texture);
+  t.occlusion = textured_slot(m.occlusion_texture, m.occlusion_texture.texture);
+  t.emissive = textured_slot(m.emissive_texture, m.emissive_texture.texture);
+  t.base_color = m.base_color;
+  t.metallic = m.metallic;
+  t.roughness = m.roughness;
+  t.emissive_factor = m.emissive;
+  t.ambient_light = ambient_light;
+  t.model = effective_model(m, o);
+  t.has_shininess = o.has_shininess;
+  t.shininess = effective_shininess(m, o);
+  return t;
+}
+
 bool same_desc(const raster::FrameDesc& a, const raster::FrameDesc& b) {
   return a.width == b.width && a.height == b.height && a.ssaa == b.ssaa &&
          a.num_varyings == b.num_varyings && a.needs_derivatives == b.needs_derivatives &&
@@ -44,10 +81,44 @@ void check_scene_indices(const Scene& scene) {
       throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
                                   std::to_string(mesh.normals.size()) + " normals for " +
                                   std::to_string(mesh.positions.size()) + " positions");
+    for (const auto* attribute : {&mesh.uvs, &mesh.uvs1})
+      if (!attribute->empty() && attribute->size() != mesh.positions.size())
+        throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
+                                    std::to_string(attribute->size()) + " uvs for " +
+                                    std::to_string(mesh.positions.size()) + " positions");
+    if (!mesh.tangents.empty() && mesh.tangents.size() != mesh.positions.size())
+      throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
+                                  std::to_string(mesh.tangents.size()) + " tangents for " +
+                                  std::to_string(mesh.positions.size()) + " positions");
     if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
       throw std::invalid_argument("mesh " + std::to_string(inst.mesh) + " has " +
                                   std::to_string(mesh.colors.size()) + " colours for " +
                                   std::to_string(mesh.positions.size()) + " positions");
+  }
+}
+
+void check_textures(const Scene& scene) {
+  for (size_t i = 0; i < scene.textures.size(); ++i) {
+    const Texture& t = scene.textures[i];
+    const std::string what = "texture " + std::to_string(i);
+    if (t.width <= 0 || t.height <= 0 || t.channels < 1 || t.channels > 4 ||
+        t.texels.size() != size_t(t.width) * size_t(t.height) * size_t(t.channels))
+      throw std::invalid_argument(what + " needs width, height > 0, channels 1..4 and width x "
+                                  "height x channels texels");
+    for (const TextureLevel& l : t.mip_levels)
+      if (l.width <= 0 || l.height <= 0 ||
+          l.texels.size() != size_t(l.width) * size_t(l.height) * size_t(t.channels))
+        throw std::invalid_argument(what + " has a mip level whose texels do not match its size");
+  }
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    for (const TextureSlot* slot : {&m.base_color_texture, &m.metallic_roughness_texture,
+                                    &m.normal_texture, &m.occlusion_texture, &m.emissive_texture})
+      if (slot->texture >= int(scene.textures.size()) || slot->texture < -1 ||
+          (slot->used() && slot->texcoord != 0 && slot->texcoord != 1))
+        throw std::invalid_argument("material " + std::to_string(i) + " names texture " +
+                                    std::to_string(slot->texture) + " on uv set " +
+                                    std::to_string(slot->texcoord) + ", which does not exist");
   }
 }
 
@@ -68,6 +139,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   const Clock::time_point start = Clock::now();
   validate_frame_options(scene, options);
   check_scene_indices(scene);
+  check_textures(scene);
   // Setup runs FTZ+DAZ like the render threads (docs/design.md floating-point mode).
   ScopedFlushDenormals ftz;
   const FrameCamera camera = frame_camera(scene, options);
@@ -76,7 +148,17 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   prepare_frame_lights(scene, options, shader.lights);
   shader.viewer = camera.viewer;
   const bool rebuild_position = !camera.viewer.orthographic;
-  shader.layout = varying_layout(rebuild_position, scene_has_vertex_colors(scene));
+  const TextureNeeds needs = texture_needs(scene);
+  shader.layout = varying_layout(rebuild_position, scene_has_vertex_colors(scene), needs);
+  shader.textures.clear();
+  for (const Texture& t : scene.textures) shader.textures.push_back(texture_view(t));
+  shader.textured.clear();
+  std::vector<int> textured_index(scene.materials.size(), -1);
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    if (!scene.materials[m].has_textures()) continue;
+    textured_index[m] = int(shader.textured.size());
+    shader.textured.push_back(textured_material(scene.materials[m], scene.ambient, options.overrides));
+  }
   shader.from_w = {};
   if (rebuild_position)
     shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
@@ -96,6 +178,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   desc.height = options.height;
   desc.ssaa = options.ssaa;
   desc.num_varyings = shader.layout.count;
+  desc.needs_derivatives = needs.any();
   desc.far_plane = camera.far_plane;
   desc.background = options.background;
   if (frame_ && same_desc(frame_->desc(), desc))
@@ -125,7 +208,11 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     d.alpha_cutoff = mat.alpha_cutoff;
     const bool mask = mat.alpha_mode == AlphaMode::mask;
     if (mask && mesh.colors.empty() && mat.alpha < mat.alpha_cutoff) continue;  // all discarded
-    d.discard_by_alpha = mask && !mesh.colors.empty();
+    d.textured = textured_index[mesh.material];
+    d.has_uv0 = !mesh.uvs.empty() && shader.layout.uv0 >= 0;
+    d.has_uv1 = !mesh.uvs1.empty() && shader.layout.uv1 >= 0;
+    d.has_tangents = !mesh.tangents.empty() && shader.layout.tangent >= 0;
+    d.discard_by_alpha = mask && (!mesh.colors.empty() || mat.base_color_texture.used());
     transform_instance(mesh, inst.world, clip_from_object(camera, inst), shader.layout,
                        vertices_[i]);
     raster::DrawInput draw;

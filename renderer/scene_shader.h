@@ -13,25 +13,38 @@
 #include "shading/phong_blinn.h"
 #include "shading/shading_light.h"
 #include "shading/shading_material.h"
+#include "shading/textured_material.h"
 
 namespace specula {
 
 // Varying layout per vertex (floats): world position (orthographic cameras only), world normal,
-// then RGBA vertex colour when any mesh of the scene has colours. Under a perspective camera the
-// shader rebuilds the world position from the sample and its w (PositionFromW): three varyings
-// fewer to set up, fetch and interpolate.
+// then RGBA vertex colour when any mesh of the scene has colours, then, when a material of the
+// scene has textures, TEXCOORD_0, TEXCOORD_1 (2 each) and the world tangent (xyz, w sign): at most
+// 3 + 3 + 4 + 2 + 2 + 4 = 18 (raster::kMaxVaryings). Under a perspective camera the shader
+// rebuilds the world position from the sample and its w (PositionFromW): three varyings fewer to
+// set up, fetch and interpolate.
 struct VaryingLayout {
   int position = -1;  // first float of the world position; -1: rebuilt from w
   int normal = 0;
   int color = -1;     // first float of RGBA; -1: no colours
+  int uv0 = -1, uv1 = -1;  // first float of each uv set; -1: none
+  int tangent = -1;   // first float of the world tangent (xyz, w); -1: none
   int count = 3;
 };
 
-inline VaryingLayout varying_layout(bool position_from_w, bool has_colors) {
+struct TextureNeeds {
+  bool uv0 = false, uv1 = false, tangents = false;
+  bool any() const { return uv0 || uv1 || tangents; }
+};
+
+inline VaryingLayout varying_layout(bool position_from_w, bool has_colors, TextureNeeds t = {}) {
   VaryingLayout l;
   if (!position_from_w) l.position = 0, l.normal = 3;
   l.count = l.normal + 3;
   if (has_colors) l.color = l.count, l.count += 4;
+  if (t.uv0) l.uv0 = l.count, l.count += 2;
+  if (t.uv1) l.uv1 = l.count, l.count += 2;
+  if (t.tangents) l.tangent = l.count, l.count += 4;
   return l;
 }
 
@@ -66,8 +79,10 @@ inline PositionFromW position_from_w(const glm::mat4& clip_from_world, int sampl
 struct DrawShading {
   uint32_t material = 0;
   bool flip_back_normals = false;  // double-sided: shade the back face with -N
-  bool discard_by_alpha = false;   // MASK with vertex colours: alpha varies per pixel
+  bool discard_by_alpha = false;   // MASK with vertex colours or a base colour texture
   float alpha = 1.0f, alpha_cutoff = 0.5f;
+  int textured = -1;               // index into SceneShader::textured; -1: uniform material
+  bool has_uv0 = false, has_uv1 = false, has_tangents = false;  // the mesh's attributes
 };
 
 // The shader type the frame is drawn with (raster/frame.h "Shader type").
@@ -79,6 +94,17 @@ class SceneShader {
   Viewer viewer;
   VaryingLayout layout;
   PositionFromW from_w;  // when layout.position < 0
+  std::vector<TexturedMaterial> textured;  // per material with textures
+  std::vector<TextureView> textures;       // the scene's textures
+
+  void uv_lanes(const raster::PixelBatch& b, const DrawShading& d, UvLanes uv[2]) const {
+    const int at[2] = {d.has_uv0 ? layout.uv0 : -1, d.has_uv1 ? layout.uv1 : -1};
+    for (int k = 0; k < 2; ++k) {
+      if (at[k] < 0) continue;
+      uv[k] = {b.varying[at[k]], b.varying[at[k] + 1], b.ddx[at[k]], b.ddx[at[k] + 1],
+               b.ddy[at[k]], b.ddy[at[k] + 1], true};
+    }
+  }
 
   void shade(const raster::PixelBatch& b, F8 rgb[3]) const {
     const DrawShading& d = draws[b.draw];
@@ -100,12 +126,31 @@ class SceneShader {
       for (int i = 0; i < 3; ++i) s.color[i] = b.varying[layout.color + i];
       s.has_color = true;
     }
+    if (d.textured >= 0) {
+      const TexturedMaterial& tm = textured[size_t(d.textured)];
+      UvLanes uv[2];
+      uv_lanes(b, d, uv);
+      F8 tangent[4];
+      if (d.has_tangents)
+        for (int i = 0; i < 4; ++i) tangent[i] = b.varying[layout.tangent + i];
+      MaterialLanes m;
+      evaluate_textured_material(textures, tm, uv, tangent, d.has_tangents, b.mask, s, m);
+      shade_phong_blinn_per_lane(tm.model, m, lights, viewer, s, rgb);
+      return;
+    }
     shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
   }
 
   M8 discard(const raster::PixelBatch& b) const {
     const DrawShading& d = draws[b.draw];
     if (!d.discard_by_alpha) return M8(false);
+    if (d.textured >= 0) {
+      UvLanes uv[2];
+      uv_lanes(b, d, uv);
+      const F8 color_alpha = layout.color >= 0 ? b.varying[layout.color + 3] : F8(1.0f);
+      return textured_alpha(textures, textured[size_t(d.textured)], uv, color_alpha, b.mask) <
+             F8(d.alpha_cutoff);
+    }
     return F8(d.alpha) * b.varying[layout.color + 3] < F8(d.alpha_cutoff);
   }
 };

@@ -10,6 +10,8 @@ void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat
   const int num_varyings = layout.count;
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
   const size_t count = mesh.positions.size();
+  // A mirroring world matrix flips the bitangent N x T: the sign compensates.
+  const float mirror = glm::determinant(glm::mat3(world)) < 0.0f ? -1.0f : 1.0f;
   out.clip.resize(count);
   out.varyings.resize(count * num_varyings);
   for (size_t v = 0; v < count; ++v) {
@@ -25,6 +27,21 @@ void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat
       const glm::vec4 c = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
       o[layout.color + 0] = c.r, o[layout.color + 1] = c.g, o[layout.color + 2] = c.b,
       o[layout.color + 3] = c.a;
+    }
+    if (layout.uv0 >= 0) {
+      const glm::vec2 uv = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[v];
+      o[layout.uv0 + 0] = uv.x, o[layout.uv0 + 1] = uv.y;
+    }
+    if (layout.uv1 >= 0) {
+      const glm::vec2 uv = mesh.uvs1.empty() ? glm::vec2(0.0f) : mesh.uvs1[v];
+      o[layout.uv1 + 0] = uv.x, o[layout.uv1 + 1] = uv.y;
+    }
+    if (layout.tangent >= 0) {
+      // Tangents transform with the model matrix (they lie in the surface), w is the sign.
+      const glm::vec4 t = mesh.tangents.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 1.0f) : mesh.tangents[v];
+      const glm::vec3 tw = glm::mat3(world) * glm::vec3(t);
+      o[layout.tangent + 0] = tw.x, o[layout.tangent + 1] = tw.y, o[layout.tangent + 2] = tw.z,
+      o[layout.tangent + 3] = t.w * mirror;
     }
   }
 }

@@ -1,5 +1,6 @@
 // The vertex pass: an instance's mesh to clip-space positions and the varyings of
-// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour).
+// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour, uv sets,
+// world tangent).
 #pragma once
 
 #include <glm/glm.hpp>

@@ -28,6 +28,8 @@ inline constexpr AccessorRule kPositionRule{"POSITION", 3, 3, true, false, false
 inline constexpr AccessorRule kNormalRule{"NORMAL", 3, 3, true, false, false};
 inline constexpr AccessorRule kColorRule{"COLOR_0", 3, 4, true, true, false};
 inline constexpr AccessorRule kTexcoordRule{"TEXCOORD_0", 2, 2, true, true, false};
+inline constexpr AccessorRule kTexcoord1Rule{"TEXCOORD_1", 2, 2, true, true, false};
+inline constexpr AccessorRule kTangentRule{"TANGENT", 4, 4, true, false, false};
 
 // Decodes accessor `accessor_index` into out (count x components floats, element-major);
 // normalized integers map to [0, 1] (unsigned) or [-1, 1] (signed). Returns the component count.

@@ -1,6 +1,8 @@
 // Reading a glTF file (contract in gltf_file.h).
 #include "scene/gltf_file.h"
 
+#include "scene/gltf_images.h"
+
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -16,13 +18,6 @@ constexpr uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
 
 uint32_t read_u32_le(const unsigned char* p) {
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
-// tinygltf calls this instead of stb_image: images are not decoded, since textures are not
-// applied.
-bool skip_image_decoding(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                         const unsigned char*, int, void*) {
-  return true;
 }
 
 std::string trim(std::string s) {
@@ -110,8 +105,9 @@ tinygltf::Model parse_gltf_bytes(const std::filesystem::path& file, std::span<co
   if (bytes.size() >= std::numeric_limits<unsigned int>::max())
     throw SceneLoadError(file, "the file is larger than 4 GiB");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&skip_image_decoding, nullptr);
   tinygltf::Model model;
+  ImageDecodeContext images{&model};
+  loader.SetImageLoader(&decode_gltf_image, &images);
   std::string err, warn;
   const std::string base_dir = base_folder.string();
   bool ok = false;

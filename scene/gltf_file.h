@@ -2,10 +2,12 @@
 // content (a .glb starts with the magic "glTF"), the GLB header and chunk lengths checked
 // (glTF 2.0 chapter 4 "GLB File Format Specification": a 12-byte header of magic, version 2 and
 // total length, then chunks of (u32 length, u32 type, data), JSON first, BIN optional), then
-// parsed by tinygltf, which also loads external and data-URI buffers. Images are not decoded.
+// parsed by tinygltf, which also loads external and data-URI buffers and images; images are
+// decoded by scene/gltf_images.h.
 //
 // Errors: a missing, unreadable, empty or directory path, a file of 4 GiB or more, a bad GLB
-// header or chunk, invalid JSON, a missing or short buffer file and anything else tinygltf
+// header or chunk, invalid JSON, a missing or short buffer file, an
+// image that cannot be decoded (gltf_images.h) and anything else tinygltf
 // refuses throw SceneLoadError naming the file and the problem.
 #pragma once
 

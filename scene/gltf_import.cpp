@@ -28,8 +28,8 @@ namespace {
 
 using gltf::GltfSource;
 
-// The only extension in extensionsRequired we can honour.
-const char* const kSupportedRequired[] = {"KHR_lights_punctual"};
+// The extensions in extensionsRequired we honour.
+const char* const kSupportedRequired[] = {"KHR_lights_punctual", "KHR_texture_transform"};
 
 // The glTF scene to draw, or -1 when the file has none.
 int choose_scene(const GltfSource& source, const GltfImportOptions& options) {
@@ -69,7 +69,8 @@ Scene import_model(const GltfSource& source, const GltfImportOptions& options,
       source.fail("requires the unsupported extension " + ext);
   }
   Scene scene;
-  gltf::GltfMaterials materials(source, scene.materials);
+  gltf::GltfTextures textures(source, scene.textures);
+  gltf::GltfMaterials materials(source, scene.materials, textures);
   gltf::GltfPrimitives primitives(source, materials, scene.meshes, warnings);
   const int scene_index = choose_scene(source, options);
   if (scene_index >= 0) {

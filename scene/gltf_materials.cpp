@@ -8,6 +8,11 @@
 
 namespace specula::gltf {
 
+float blinn_exponent(double roughness) {
+  const double alpha2 = roughness * roughness * roughness * roughness;
+  return alpha2 > 2.0 / 10002.0 ? float(std::clamp(2.0 / alpha2 - 2.0, 0.0, 10000.0)) : 10000.0f;
+}
+
 uint32_t GltfMaterials::scene_index(int gltf_material) {
   const tinygltf::Model& model = source_.model;
   if (gltf_material < -1 || gltf_material >= int(model.materials.size()))
@@ -48,19 +53,23 @@ Material GltfMaterials::convert(const tinygltf::Material& g) {
   m.ks = glm::vec3(glm::mix(glm::dvec3(0.04), base, metallic));
   m.ks_tinted = glm::vec3(base * metallic);  // COLOR_0 tints the base colour, metals' ks too
   m.ka = glm::min(m.kd + m.ks, glm::vec3(1.0f));
-  // n_blinn = 2 / alpha^2 - 2 with alpha = roughness^2 (Walter et al. 2007, the Blinn-Phong
-  // equivalent of a microfacet lobe); alpha^2 = roughness^4, clamped so roughness 0 gives 10000.
-  const double alpha2 = roughness * roughness * roughness * roughness;
-  m.shininess = alpha2 > 2.0 / 10002.0 ? float(std::clamp(2.0 / alpha2 - 2.0, 0.0, 10000.0)) : 10000.0f;
+  m.shininess = blinn_exponent(roughness);
   if (!g.emissiveFactor.empty()) {
     if (g.emissiveFactor.size() != 3) source_.fail(where + ": emissiveFactor must have 3 numbers");
     m.emissive = glm::clamp(glm::vec3(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]),
                                       float(g.emissiveFactor[2])),
                             0.0f, 1.0f);
   }
-  // emissive = factor * texture. Without the texture the factor alone would light the whole
-  // surface (emissive maps are mostly black), so it is dropped while textures are not applied.
-  if (g.emissiveTexture.index >= 0) m.emissive = glm::vec3(0.0f);
+  if (const auto it = g.extensions.find("KHR_materials_emissive_strength"); it != g.extensions.end()) {
+    const tinygltf::Value& strength = it->second.Get("emissiveStrength");
+    const double value = strength.IsNumber() ? strength.GetNumberAsDouble() : 1.0;
+    if (!std::isfinite(value) || value < 0.0)
+      source_.fail(where + ": KHR_materials_emissive_strength must be a finite number >= 0");
+    m.emissive *= float(value);
+  }
+  for (const auto& [name, value] : g.extensions)
+    if (name.starts_with("KHR_materials_") && name != "KHR_materials_emissive_strength")
+      ignored_extensions_.insert(name);
   m.double_sided = g.doubleSided;
   m.alpha = float(std::clamp(pbr.baseColorFactor[3], 0.0, 1.0));
   if (g.alphaMode == "MASK") {
@@ -74,9 +83,29 @@ Material GltfMaterials::convert(const tinygltf::Material& g) {
   } else if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) {
     source_.fail(where + " has the unknown alphaMode \"" + g.alphaMode + "\"");
   }
-  if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
-      g.emissiveTexture.index >= 0 || g.normalTexture.index >= 0)
-    ++textured_materials_;
+  m.base_color = glm::vec4(glm::vec3(base), m.alpha);
+  m.metallic = float(metallic);
+  m.roughness = float(roughness);
+  m.shininess_min = m.shininess_max = m.shininess;
+  // emissive = factor x texture, base colour = factor x texture x COLOR_0, metallic = factor x B,
+  // roughness = factor x G, per pixel (renderer/scene_shader.h).
+  auto slot = [&](const char* what, const auto& info, double scale, TextureUse use, float cutoff = -1.0f) {
+    return textures_.slot(where + " " + what, info.index, info.texCoord, info.extensions, scale, use, cutoff);
+  };
+  m.base_color_texture = slot("baseColorTexture", pbr.baseColorTexture, 1.0, TextureUse::srgb_color,
+                              m.alpha_mode == AlphaMode::mask ? m.alpha_cutoff : -1.0f);
+  m.metallic_roughness_texture = slot("metallicRoughnessTexture", pbr.metallicRoughnessTexture, 1.0, TextureUse::data);
+  m.normal_texture = slot("normalTexture", g.normalTexture, g.normalTexture.scale, TextureUse::normal_map);
+  m.occlusion_texture = slot("occlusionTexture", g.occlusionTexture, g.occlusionTexture.strength, TextureUse::data);
+  m.emissive_texture = slot("emissiveTexture", g.emissiveTexture, 1.0, TextureUse::srgb_color);
+  if (m.metallic_roughness_texture.used()) {
+    // The range of n the texture holds: n falls as roughness rises, and filtering only averages.
+    const Texture& t = textures_.texture(m.metallic_roughness_texture.texture);
+    uint16_t lo = 65535, hi = 0;
+    for (size_t i = 1; i < t.texels.size(); i += 4) lo = std::min(lo, t.texels[i]), hi = std::max(hi, t.texels[i]);
+    m.shininess_min = blinn_exponent(roughness * hi / 65535.0);
+    m.shininess_max = blinn_exponent(roughness * lo / 65535.0);
+  }
   return m;
 }
 
@@ -84,9 +113,8 @@ void GltfMaterials::add_warnings(std::vector<std::string>& warnings) const {
   if (blend_materials_ > 0)
     warnings.push_back(std::to_string(blend_materials_) +
                        " material(s) with alphaMode BLEND drawn opaque");
-  if (textured_materials_ > 0)
-    warnings.push_back(std::to_string(textured_materials_) +
-                       " material(s) have textures, which are not applied yet: their factors are used");
+  for (const std::string& name : ignored_extensions_)
+    warnings.push_back("the material extension " + name + " is ignored");
 }
 
 }  // namespace specula::gltf

@@ -33,7 +33,7 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
     return -1;
   }
 
-  std::vector<float> positions, normals, colors, uvs;
+  std::vector<float> positions, normals, colors, uvs, uvs1, tangents;
   read_floats(source_, position->second, kPositionRule, positions);
   const size_t vertex_count = positions.size() / 3;
   auto read_matching = [&](const char* name, const AccessorRule& rule, std::vector<float>& out) {
@@ -48,6 +48,8 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
   read_matching("NORMAL", kNormalRule, normals);
   const int color_components = read_matching("COLOR_0", kColorRule, colors);
   read_matching("TEXCOORD_0", kTexcoordRule, uvs);
+  read_matching("TEXCOORD_1", kTexcoord1Rule, uvs1);
+  read_matching("TANGENT", kTangentRule, tangents);
 
   // Vertex indices in drawing order, then as a triangle list.
   std::vector<uint32_t> order;
@@ -88,6 +90,10 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
     const float* c = colors.data() + size_t(color_components) * i;
     return glm::vec4(c[0], c[1], c[2], color_components == 4 ? c[3] : 1.0f);
   };
+  auto tangent_at = [&](size_t i) {
+    const float* t = tangents.data() + 4 * i;
+    return glm::vec4(t[0], t[1], t[2], t[3] < 0.0f ? -1.0f : 1.0f);
+  };
   if (!normals.empty()) {
     mesh.positions.resize(vertex_count);
     mesh.normals.resize(vertex_count);
@@ -103,6 +109,14 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
       mesh.uvs.resize(vertex_count);
       for (size_t i = 0; i < vertex_count; ++i) mesh.uvs[i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
     }
+    if (!uvs1.empty()) {
+      mesh.uvs1.resize(vertex_count);
+      for (size_t i = 0; i < vertex_count; ++i) mesh.uvs1[i] = glm::vec2(uvs1[2 * i], uvs1[2 * i + 1]);
+    }
+    if (!tangents.empty()) {
+      mesh.tangents.resize(vertex_count);
+      for (size_t i = 0; i < vertex_count; ++i) mesh.tangents[i] = tangent_at(i);
+    }
     mesh.indices = std::move(triangles);
   } else {
     // Flat normals (glTF 2.0 §3.7.2.1): de-index so each triangle has its own three vertices.
@@ -112,6 +126,7 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
     mesh.indices.resize(n);
     if (!colors.empty()) mesh.colors.resize(n);
     if (!uvs.empty()) mesh.uvs.resize(n);
+    if (!uvs1.empty()) mesh.uvs1.resize(n);
     for (size_t t = 0; t < n; t += 3) {
       const glm::vec3 a = vec3_at(positions, triangles[t]);
       const glm::vec3 b = vec3_at(positions, triangles[t + 1]);
@@ -126,6 +141,7 @@ int GltfPrimitives::convert(int mesh_index, int primitive_index) {
         mesh.indices[t + k] = uint32_t(t + k);
         if (!colors.empty()) mesh.colors[t + k] = color_at(v);
         if (!uvs.empty()) mesh.uvs[t + k] = glm::vec2(uvs[2 * v], uvs[2 * v + 1]);
+        if (!uvs1.empty()) mesh.uvs1[t + k] = glm::vec2(uvs1[2 * v], uvs1[2 * v + 1]);
       }
     }
   }

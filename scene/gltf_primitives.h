@@ -2,7 +2,8 @@
 // scene Mesh, converted once however many nodes instance it. Modes: TRIANGLES, TRIANGLE_STRIP and
 // TRIANGLE_FAN become triangle lists by the spec's rules (gltf_import.h states them); POINTS and
 // LINES* are skipped and counted for one warning. Attributes: POSITION, NORMAL, COLOR_0,
-// TEXCOORD_0; a primitive without NORMAL is de-indexed and gets flat normals
+// TEXCOORD_0, TEXCOORD_1 and TANGENT (kept only with NORMAL, as glTF says); a primitive without
+// NORMAL is de-indexed and gets flat normals
 // normalize(cross(b - a, c - a)) (zero for a degenerate triangle).
 //
 // Errors: an unknown mode, an attribute whose element count differs from POSITION's, an index at

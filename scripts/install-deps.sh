@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build pkg-config git
   libglm-dev libtinygltf-dev libopenimageio-dev libcli11-dev
+  libpng-dev libjpeg62-turbo-dev  # glTF images (scene/image_decode.cpp)
   libbenchmark-dev libgtest-dev libsleef-dev
   python3 python3-numpy python3-matplotlib
   python3-dev python3-pybind11  # the Python module specula (python/)

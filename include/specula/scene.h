@@ -34,6 +34,13 @@ struct Sampler {
   Filter mag_filter = Filter::linear;
   Filter min_filter = Filter::linear;
   bool mipmaps = true;                          // min filter uses mip levels (trilinear when linear)
+  Filter mip_filter = Filter::linear;           // between mip levels (glTF *_MIPMAP_NEAREST/LINEAR)
+};
+
+// One mip level below level 0 (Texture::mip_levels).
+struct TextureLevel {
+  int width = 0, height = 0;
+  std::vector<uint16_t> texels;  // width * height * Texture::channels, same format as level 0
 };
 
 // A decoded image: width x height texels of `channels` 16-bit linear unorm values each, rows top
@@ -44,6 +51,10 @@ struct Texture {
   int channels = 4;                // 1..4
   std::vector<uint16_t> texels;    // width * height * channels
   Sampler sampler;
+  // Levels 1, 2, ... down to 1x1 (empty: level 0 only). Level l+1 is max(1, floor(w/2)) x
+  // max(1, floor(h/2)) of level l, each texel the area average (in linear values) of the level-l
+  // texels under its footprint. load_gltf builds them; build_mipmaps() does it for code-built ones.
+  std::vector<TextureLevel> mip_levels;
 };
 
 // A material's use of a texture (glTF textureInfo, with KHR_texture_transform).
@@ -83,6 +94,13 @@ struct Material {
   float metallic = 1.0f, roughness = 1.0f;
   TextureSlot base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture,
       emissive_texture;
+  // The range of n that metallic_roughness_texture gives (factor applied; [shininess, shininess]
+  // when the material has no such texture), read at load; --cosn auto chooses over it.
+  float shininess_min = 0.0f, shininess_max = 0.0f;
+  bool has_textures() const {
+    return base_color_texture.used() || metallic_roughness_texture.used() ||
+           normal_texture.used() || occlusion_texture.used() || emissive_texture.used();
+  }
 };
 
 // KHR_lights_punctual semantics: point and spot intensity in candela (falloff 1/d^2, with the
@@ -166,6 +184,10 @@ SPECULA_API Result<LoadedScene> load_gltf(const std::filesystem::path& file,
 SPECULA_API Result<LoadedScene> load_gltf(std::span<const std::byte> bytes, std::string_view name,
                                           const std::filesystem::path& base_folder = {},
                                           const GltfLoadOptions& options = {});
+
+// Builds `texture.mip_levels` from its level 0 by the rule stated at Texture::mip_levels
+// (replacing any levels it had). Colour channels are averaged as stored (linear values).
+SPECULA_API void build_mipmaps(Texture& texture);
 
 // A built-in scene, by name:
 //   default       two rows of six spheres, n = 1, 8, 32, 128, 512, 1000 left to right, Phong on
