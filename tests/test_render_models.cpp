@@ -41,6 +41,7 @@ TEST(RenderModels, ExactIsWithinOneLevelOfReferenceAndAutoOfExact) {
   for (const std::filesystem::path& file : models) {
     std::vector<std::string> warnings;
     const Scene scene = import_gltf(file, GltfImportOptions{}, warnings);
+    if (!scene.textures.empty()) continue;  // test_texture_models.cpp: texel boundaries differ
     FrameOptions o;
     o.width = 160;
     o.height = 120;

@@ -9,6 +9,7 @@
 
 #include "tests/support/oracle_rasterizer.h"
 #include "tests/support/reference_shading.h"
+#include "tests/support/reference_texturing.h"
 
 namespace specula::test {
 namespace {
@@ -25,6 +26,43 @@ glm::dvec4 vertex_color(const Mesh& mesh, uint32_t v) {
   return mesh.colors.empty() ? glm::dvec4(1.0) : glm::dvec4(mesh.colors[v]);
 }
 
+// Perspective-correct barycentrics of the triangle with clip vertices c at the sample-grid point
+// (xs, ys) of a sw x sh grid: lambda with sum lambda_i (x_i - xn w_i) = 0, the same for y, and
+// sum lambda_i = 1 (the plane extends past the triangle, so neighbours are defined too).
+glm::dvec3 barycentrics_at(const glm::dvec4 c[3], double xs, double ys, int sw, int sh) {
+  const double xn = 2.0 * xs / sw - 1.0, yn = 1.0 - 2.0 * ys / sh;
+  const glm::dvec3 a(c[0].x - xn * c[0].w, c[1].x - xn * c[1].w, c[2].x - xn * c[2].w);
+  const glm::dvec3 b(c[0].y - yn * c[0].w, c[1].y - yn * c[1].w, c[2].y - yn * c[2].w);
+  const glm::dvec3 l = glm::cross(a, b);
+  const double sum = l.x + l.y + l.z;
+  return sum != 0.0 ? l / sum : glm::dvec3(1.0 / 3.0);
+}
+
+// uv sets at sample (xs, ys) of triangle `t` with derivatives per output pixel (central
+// differences of the exact barycentrics, h = 1/1024 sample).
+void reference_uvs(const Mesh& mesh, const std::vector<glm::vec4>& clip, uint32_t t, double xs,
+                   double ys, int sw, int sh, int ssaa, ReferenceUv uv[2]) {
+  glm::dvec4 c[3];
+  uint32_t idx[3];
+  for (int k = 0; k < 3; ++k) idx[k] = mesh.indices[t * 3 + k], c[k] = glm::dvec4(clip[idx[k]]);
+  const std::vector<glm::vec2>* sets[2] = {&mesh.uvs, &mesh.uvs1};
+  const double h = 1.0 / 1024.0;
+  for (int s = 0; s < 2; ++s) {
+    uv[s] = {};
+    if (sets[s]->empty()) continue;
+    auto at = [&](double x, double y) {
+      const glm::dvec3 l = barycentrics_at(c, x, y, sw, sh);
+      glm::dvec2 v(0.0);
+      for (int k = 0; k < 3; ++k) v += l[k] * glm::dvec2((*sets[s])[idx[k]]);
+      return v;
+    };
+    uv[s].present = true;
+    uv[s].uv = at(xs, ys);
+    uv[s].ddx = (at(xs + h, ys) - at(xs - h, ys)) * (ssaa / (2.0 * h));
+    uv[s].ddy = (at(xs, ys + h) - at(xs, ys - h)) * (ssaa / (2.0 * h));
+  }
+}
+
 }  // namespace
 
 ReferenceImage reference_render(const Scene& scene, const FrameOptions& options) {
@@ -34,12 +72,13 @@ ReferenceImage reference_render(const Scene& scene, const FrameOptions& options)
   std::vector<VisibleSample> visible(static_cast<size_t>(sw) * sh);
 
   const OracleOptions oracle{sw, sh, camera.far_plane};
+  std::vector<std::vector<glm::vec4>> clips(scene.instances.size());
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& inst = scene.instances[i];
     const Mesh& mesh = scene.meshes[inst.mesh];
     const Material& mat = scene.materials[mesh.material];
     const glm::mat4 m = clip_from_object(camera, inst);
-    std::vector<glm::vec4> clip;
+    std::vector<glm::vec4>& clip = clips[i];
     for (const glm::vec3& p : mesh.positions) clip.push_back(m * glm::vec4(p, 1.0f));
     raster::DrawInput draw;
     draw.positions = clip;
@@ -50,7 +89,15 @@ ReferenceImage reference_render(const Scene& scene, const FrameOptions& options)
       if (mat.alpha_mode == AlphaMode::mask) {
         double a = 0;  // interpolated vertex alpha
         for (int k = 0; k < 3; ++k) a += s.weight[k] * vertex_color(mesh, mesh.indices[s.triangle * 3 + k]).a;
-        if (mat.alpha * a < mat.alpha_cutoff) continue;
+        if (mat.has_textures()) {
+          ReferenceUv uv[2];
+          reference_uvs(mesh, clip, s.triangle, s.x + 0.5, s.y + 0.5, sw, sh, options.ssaa, uv);
+          a *= mat.alpha;
+          if (mat.base_color_texture.used()) a *= reference_sample_slot(scene, mat.base_color_texture, uv).a;
+          if (a < mat.alpha_cutoff) continue;
+        } else if (mat.alpha * a < mat.alpha_cutoff) {
+          continue;
+        }
       }
       VisibleSample& v = visible[static_cast<size_t>(s.y) * sw + s.x];
       if (s.depth >= v.depth) {  // the fast path's reversed-Z test: later draws win ties
@@ -99,8 +146,28 @@ ReferenceImage reference_render(const Scene& scene, const FrameOptions& options)
         }
         surface.color = glm::dvec3(color);
         if (mat.double_sided && !v.front_facing) surface.normal = -surface.normal;
-        rgb = reference_shade(mat, effective_model(mat, options.overrides),
-                              effective_shininess(mat, options.overrides), lighting, surface);
+        if (mat.has_textures()) {
+          ReferenceUv uv[2];
+          reference_uvs(mesh, clips[size_t(v.instance)], v.triangle, x + 0.5, y + 0.5, sw, sh,
+                        options.ssaa, uv);
+          glm::dvec4 tangent(0.0);
+          const double mirror = glm::determinant(glm::dmat3(world)) < 0.0 ? -1.0 : 1.0;
+          for (int k = 0; k < 3 && !mesh.tangents.empty(); ++k) {
+            const glm::dvec4 t(mesh.tangents[mesh.indices[v.triangle * 3 + k]]);
+            tangent += v.weight[k] * glm::dvec4(glm::dmat3(world) * glm::dvec3(t), t.w * mirror);
+          }
+          const ReferenceTexturedPoint p = reference_textured_point(
+              scene, mat, uv, surface.normal, tangent, !mesh.tangents.empty(),
+              mesh.colors.empty() ? glm::dvec4(1.0) : color, options.overrides.has_shininess,
+              effective_shininess(mat, options.overrides));
+          surface.normal = p.normal;
+          surface.color = glm::dvec3(1.0);
+          rgb = reference_shade(p.material, effective_model(mat, options.overrides), p.n, lighting,
+                                surface);
+        } else {
+          rgb = reference_shade(mat, effective_model(mat, options.overrides),
+                                effective_shininess(mat, options.overrides), lighting, surface);
+        }
       }
       double* out = &image.linear[(static_cast<size_t>(y / options.ssaa) * options.width + x / options.ssaa) * 3];
       for (int c = 0; c < 3; ++c) out[c] += rgb[c] * per_sample;
