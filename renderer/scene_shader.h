@@ -96,6 +96,7 @@ class SceneShader {
   PositionFromW from_w;  // when layout.position < 0
   std::vector<TexturedMaterial> textured;  // per material with textures
   std::vector<TextureView> textures;       // the scene's textures
+  std::vector<int> textured_of_material;   // index into `textured` per material, -1: none
 
   void uv_lanes(const raster::PixelBatch& b, const DrawShading& d, UvLanes uv[2]) const {
     const int at[2] = {d.has_uv0 ? layout.uv0 : -1, d.has_uv1 ? layout.uv1 : -1};
@@ -135,7 +136,7 @@ class SceneShader {
         for (int i = 0; i < 4; ++i) tangent[i] = b.varying[layout.tangent + i];
       MaterialLanes m;
       evaluate_textured_material(textures, tm, uv, tangent, d.has_tangents, b.mask, s, m);
-      shade_phong_blinn_per_lane(tm.model, m, lights, viewer, s, rgb);
+      shade_phong_blinn_per_lane(tm.model, tm.cosn, m, lights, viewer, s, rgb);
       return;
     }
     shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);
