@@ -1,13 +1,13 @@
 // Phong and Blinn shading of eight samples whose material varies per lane (textured materials):
 // the equations of shading/phong_blinn.h, with kd, ks, the ambient term, the emissive term and n
-// given per lane, cos^n evaluated with n per lane (cosn_per_lane.h), N, V, L and H normalised
+// given per lane, cos^n evaluated with n per lane (cosn::eval of a PreparedRange), N, V, L and H normalised
 // explicitly. Guards as in phong_blinn.h: a normal without length faces the viewer, a light at the
 // shaded point or H = 0 gives no highlight, a non-finite channel is written as 0.
 #pragma once
 
 #include <span>
 
-#include "shading/cosn_per_lane.h"
+#include "shading/cosn/cosn.h"
 #include "shading/lanes.h"
 #include "shading/phong_blinn.h"
 #include "shading/shading_light.h"
@@ -22,10 +22,10 @@ struct MaterialLanes {
   F8 n;            // the model's exponent, in [0, 10000]
 };
 
-// The function every per-lane cos^n goes through (x in any range, n per lane).
-inline F8 specular_power(F8 x, F8 n) { return cosn_per_lane(x, n); }
-
-inline void shade_phong_blinn_per_lane(ShadingModel model, const MaterialLanes& m,
+// Blinn evaluates cosn(N·H, n) (not the squared form of phong_blinn.h): `cosn` is prepared for
+// the range of the model's exponent n itself.
+inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedRange& cosn,
+                                       const MaterialLanes& m,
                                        std::span<const ShadingLight> lights, const Viewer& viewer,
                                        const SurfaceLanes& s, F8 rgb[3]) {
   using shading_detail::Vec8;
@@ -89,7 +89,7 @@ inline void shade_phong_blinn_per_lane(ShadingModel model, const MaterialLanes& 
     } else {
       x = fms(F8(2.0f) * ndl, ndv, dot(l, v));
     }
-    const F8 spec = specular_power(x, m.n) * weight;
+    const F8 spec = cosn::eval(cosn, x, m.n) * weight;
     for (int c = 0; c < 3; ++c) specular[c] = fma(F8(light.radiance[c]), spec, specular[c]);
   }
   for (int c = 0; c < 3; ++c) {

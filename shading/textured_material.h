@@ -55,6 +55,7 @@ struct TexturedMaterial {
   ShadingModel model = ShadingModel::blinn;
   bool has_shininess = false;     // --shininess overrides the texture's n
   float shininess = 32.0f;
+  cosn::PreparedRange cosn;       // for every n the material's pixels can have
 };
 
 // uv sets of eight samples with their derivatives per pixel.
