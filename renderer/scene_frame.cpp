@@ -42,19 +42,11 @@ TextureNeeds texture_needs(const Scene& scene) {
   return t;
 }
 
-// The cos^n method asked for material `m`: its --material-cosn entry, else FrameOptions::cosn.
-const std::string& requested_cosn(const FrameOptions& options, size_t m) {
-  for (const MaterialCosnOverride& e : options.material_cosn)
-    if (e.material == int(m)) return e.method;
-  return options.cosn;
-}
-
-// `chosen` is the material's uniform cos^n choice: its method is used when it was named and takes
-// n per lane; under auto (whose choice is for the factor's n alone) and for methods that take no
-// per-lane n, exp2-poly-mid, whose certified bound holds for every n.
+// `range` is the material's cos^n choice over its range of n (CosnChooser); where the choice is
+// uniform (a --shininess override), exp2-poly-mid over that one n, whose bound holds for any n.
 TexturedMaterial textured_material(const Material& m, glm::vec3 ambient_light,
-                                   const MaterialOverrides& o, const cosn::Prepared& chosen,
-                                   bool automatic) {
+                                   const MaterialOverrides& o, const MaterialChoice& choice,
+                                   const cosn::PreparedRange& range) {
   TexturedMaterial t;
   t.base = textured_slot(m.base_color_texture, m.base_color_texture.texture);
   t.metallic_roughness = textured_slot(m.metallic_roughness_texture, m.metallic_roughness_texture.texture);
@@ -69,14 +61,12 @@ TexturedMaterial textured_material(const Material& m, glm::vec3 ambient_light,
   t.model = effective_model(m, o);
   t.has_shininess = o.has_shininess;
   t.shininess = effective_shininess(m, o);
-  // The range of n the pixels can have: the metallic-roughness texture's (read at load), down to
-  // 0 with a normal map (Toksvig's factor only narrows the lobe).
-  double lo = m.shininess_min, hi = std::max(m.shininess_max, m.shininess_min);
-  if (o.has_shininess) lo = hi = t.shininess;
-  if (m.normal_texture.used()) lo = 0.0;
-  const cosn::Method* method = automatic ? nullptr : chosen.method;
-  if (!method || !method->supports_varying_n()) method = cosn::find_method("exp2-poly-mid");
-  t.cosn = cosn::prepare_range(*method, lo, hi);
+  if (choice.varying_n && range.method) {
+    t.cosn = range;
+  } else {
+    const double n = cosn_exponent(t.model, t.shininess);
+    t.cosn = cosn::prepare_range(*cosn::find_method("exp2-poly-mid"), n, n);
+  }
   return t;
 }
 
@@ -175,7 +165,8 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
   if (rebuild_position)
     shader.from_w = position_from_w(camera.clip_from_world, options.width * options.ssaa,
                                     options.height * options.ssaa);
-  chooser_.choose(scene, options, shader.lights, chosen_);
+  textured_shininess_ranges(scene, shader.shininess_ranges);
+  chooser_.choose(scene, options, shader.lights, chosen_, shader.shininess_ranges);
   shader.textured.clear();
   std::vector<int>& textured_index = shader.textured_of_material;
   textured_index.assign(scene.materials.size(), -1);
@@ -183,8 +174,7 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     if (!scene.materials[m].has_textures()) continue;
     textured_index[m] = int(shader.textured.size());
     shader.textured.push_back(textured_material(scene.materials[m], scene.ambient, options.overrides,
-                                                chosen_.prepared[m],
-                                                requested_cosn(options, m) == "auto"));
+                                                chosen_.choices[m], chosen_.prepared_range[m]));
   }
   shader.materials.clear();
   for (size_t m = 0; m < scene.materials.size(); ++m) {

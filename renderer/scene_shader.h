@@ -5,10 +5,12 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "raster/pixel_batch.h"
+#include "renderer/cosn_choice.h"
 #include "shading/lanes.h"
 #include "shading/phong_blinn.h"
 #include "shading/shading_light.h"
@@ -46,6 +48,20 @@ inline VaryingLayout varying_layout(bool position_from_w, bool has_colors, Textu
   if (t.uv1) l.uv1 = l.count, l.count += 2;
   if (t.tangents) l.tangent = l.count, l.count += 4;
   return l;
+}
+
+// Per material, the range of n its pixels can have (Material::shininess units): textured
+// materials vary over [shininess_min, shininess_max] read at load, down to 0 with a normal map
+// (Toksvig's factor only lowers n); others are uniform.
+inline void textured_shininess_ranges(const Scene& scene, std::vector<ShininessRange>& out) {
+  out.assign(scene.materials.size(), ShininessRange{});
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    const Material& mat = scene.materials[m];
+    if (!mat.has_textures()) continue;
+    out[m].varying = true;
+    out[m].lo = mat.normal_texture.used() ? 0.0f : std::min(mat.shininess_min, mat.shininess_max);
+    out[m].hi = std::max(mat.shininess_min, mat.shininess_max);
+  }
 }
 
 // The world position of a sample under a perspective projection, from its sample-grid centre
@@ -97,6 +113,7 @@ class SceneShader {
   std::vector<TexturedMaterial> textured;  // per material with textures
   std::vector<TextureView> textures;       // the scene's textures
   std::vector<int> textured_of_material;   // index into `textured` per material, -1: none
+  std::vector<ShininessRange> shininess_ranges;  // per material, for the cos^n choice
 
   void uv_lanes(const raster::PixelBatch& b, const DrawShading& d, UvLanes uv[2]) const {
     const int at[2] = {d.has_uv0 ? layout.uv0 : -1, d.has_uv1 ? layout.uv1 : -1};

@@ -22,8 +22,8 @@ struct MaterialLanes {
   F8 n;            // the model's exponent, in [0, 10000]
 };
 
-// Blinn evaluates cosn(N·H, n) (not the squared form of phong_blinn.h): `cosn` is prepared for
-// the range of the model's exponent n itself.
+// `cosn` is prepared for the range of the shader's exponent (cosn_exponent): Phong cosn(R·V, n),
+// Blinn cosn((N·H)^2, n/2) as in phong_blinn.h, so that the range bound is the bound of S.
 inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedRange& cosn,
                                        const MaterialLanes& m,
                                        std::span<const ShadingLight> lights, const Viewer& viewer,
@@ -47,6 +47,7 @@ inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedR
   const Vec8 n0{s.normal[0], s.normal[1], s.normal[2]};
   const Vec8 n = normalise(n0, dot(n0, n0), v);
   const F8 ndv = dot(n, v);
+  const F8 exponent = model == ShadingModel::blinn ? m.n * F8(0.5f) : m.n;
   F8 diffuse[3] = {F8::zero(), F8::zero(), F8::zero()};
   F8 specular[3] = {F8::zero(), F8::zero(), F8::zero()};
   for (const ShadingLight& light : lights) {
@@ -85,11 +86,12 @@ inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedR
     if (model == ShadingModel::blinn) {
       const Vec8 h0{l.x + v.x, l.y + v.y, l.z + v.z};
       const Vec8 h = normalise(h0, dot(h0, h0), Vec8{F8::zero(), F8::zero(), F8::zero()});
-      x = dot(n, h);
+      const F8 nh = max(dot(n, h), F8::zero());
+      x = nh * nh;
     } else {
       x = fms(F8(2.0f) * ndl, ndv, dot(l, v));
     }
-    const F8 spec = cosn::eval(cosn, x, m.n) * weight;
+    const F8 spec = cosn::eval(cosn, x, exponent) * weight;
     for (int c = 0; c < 3; ++c) specular[c] = fma(F8(light.radiance[c]), spec, specular[c]);
   }
   for (int c = 0; c < 3; ++c) {

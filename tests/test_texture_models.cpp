@@ -120,6 +120,32 @@ TEST(TextureModels, TextureTransformTestOffsetsRotationAndScaleAreApplied) {
   }
 }
 
+// NormalTangentTest (no TANGENT: tangents generated at load): each normal-mapped cell is lit like
+// the real geometry beside it, brighter at the top under the default rig; a flipped green channel
+// or a wrong bitangent sign darkens the top instead.
+TEST(TextureModels, NormalTangentTestNormalMappedCellsAreLitLikeTheGeometry) {
+  SPECULA_REQUIRE_MODELS();
+  const Rgba8Image image = render(load_model("NormalTangentTest"), 600, 600);
+  auto top_minus_bottom = [&](int cx, int cy) {
+    double top = 0, bottom = 0;
+    for (int y = -14; y < 14; ++y)
+      for (int x = -14; x < 14; ++x) {
+        const uint8_t* p = &image.pixels[(size_t(cy + y) * 600 + cx + x) * 4];
+        (y < 0 ? top : bottom) += (p[0] + p[1] + p[2]) / (3.0 * 255.0 * 392.0);
+      }
+    return top - bottom;
+  };
+  // (geometry cell, normal-mapped cell) centres: the first two rows of the first column and the
+  // first row of the second.
+  const int cells[][4] = {{148, 123, 197, 125}, {152, 190, 200, 192}, {273, 135, 330, 140}};
+  for (const auto& c : cells) {
+    const double geometry = top_minus_bottom(c[0], c[1]), mapped = top_minus_bottom(c[2], c[3]);
+    EXPECT_GT(geometry, 0.05);
+    EXPECT_GT(mapped, 0.05);
+    EXPECT_NEAR(mapped, geometry, 0.06);
+  }
+}
+
 // Duck: a yellow body (its colour lives in the texture; the factor is white).
 TEST(TextureModels, DuckIsYellow) {
   SPECULA_REQUIRE_MODELS();
