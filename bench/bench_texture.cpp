@@ -60,6 +60,7 @@ void bench_sample(benchmark::State& state, FilterCase f, int textures) {
   constexpr int kBatches = 240;  // 1920 / 8
   const float du = 1.23f / 1920.0f;
   F8 sink = F8::zero();
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     for (int b = 0; b < kBatches; ++b) {
       const F8 u = (F8::step() + F8(float(b * 8))) * F8(du);
@@ -73,9 +74,9 @@ void bench_sample(benchmark::State& state, FilterCase f, int textures) {
     }
     benchmark::DoNotOptimize(sink);
   }
-  state.counters["ns_per_8_lanes_per_texture"] = benchmark::Counter(
-      double(kBatches) * textures * 1e-9,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  state.counters["ns_per_8_lanes_per_texture"] =
+      seconds * 1e9 / (double(state.iterations()) * kBatches * textures);  // wall clock
 }
 
 // A quad filling the frame (camera at z = 1 looking down -Z, yfov 90 degrees, quad at z = 0).
