@@ -148,8 +148,8 @@ TEST(RasterDegenerate, BadFrameDescriptionsAreRejectedWithTheValue) {
   EXPECT_NE(message(d).find("ssaa 4"), std::string::npos);
   d.width = 10, d.ssaa = 3;
   EXPECT_NE(message(d).find("ssaa must be 1, 2 or 4, not 3"), std::string::npos);
-  d.ssaa = 1, d.num_varyings = 17;
-  EXPECT_NE(message(d).find("17"), std::string::npos);
+  d.ssaa = 1, d.num_varyings = raster::kMaxVaryings + 1;
+  EXPECT_NE(message(d).find(std::to_string(raster::kMaxVaryings + 1)), std::string::npos);
 }
 
 // Setup indexes vertices in int32 lanes: a draw of 2^31 vertices is refused with its size, not
