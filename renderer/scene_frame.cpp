@@ -43,10 +43,11 @@ TextureNeeds texture_needs(const Scene& scene) {
 }
 
 // `range` is the material's cos^n choice over its range of n (CosnChooser); where the choice is
-// uniform (a --shininess override), exp2-poly-mid over that one n, whose bound holds for any n.
+// uniform (a --shininess override), `uniform`, the method prepared for that n as for untextured
+// materials.
 TexturedMaterial textured_material(const Material& m, glm::vec3 ambient_light,
                                    const MaterialOverrides& o, const MaterialChoice& choice,
-                                   const cosn::PreparedRange& range) {
+                                   const cosn::PreparedRange& range, const cosn::Prepared& uniform) {
   TexturedMaterial t;
   t.base = textured_slot(m.base_color_texture, m.base_color_texture.texture);
   t.metallic_roughness = textured_slot(m.metallic_roughness_texture, m.metallic_roughness_texture.texture);
@@ -61,12 +62,9 @@ TexturedMaterial textured_material(const Material& m, glm::vec3 ambient_light,
   t.model = effective_model(m, o);
   t.has_shininess = o.has_shininess;
   t.shininess = effective_shininess(m, o);
-  if (choice.varying_n && range.method) {
-    t.cosn = range;
-  } else {
-    const double n = cosn_exponent(t.model, t.shininess);
-    t.cosn = cosn::prepare_range(*cosn::find_method("exp2-poly-mid"), n, n);
-  }
+  t.cosn = range;
+  t.uniform_n = !(choice.varying_n && range.method);
+  t.uniform = uniform;
   return t;
 }
 
@@ -174,7 +172,8 @@ void SceneFrame::prepare(const Scene& scene, const FrameOptions& options) {
     if (!scene.materials[m].has_textures()) continue;
     textured_index[m] = int(shader.textured.size());
     shader.textured.push_back(textured_material(scene.materials[m], scene.ambient, options.overrides,
-                                                chosen_.choices[m], chosen_.prepared_range[m]));
+                                                chosen_.choices[m], chosen_.prepared_range[m],
+                                                chosen_.prepared[m]));
   }
   shader.materials.clear();
   for (size_t m = 0; m < scene.materials.size(); ++m) {

@@ -153,7 +153,8 @@ class SceneShader {
         for (int i = 0; i < 4; ++i) tangent[i] = b.varying[layout.tangent + i];
       MaterialLanes m;
       evaluate_textured_material(textures, tm, uv, tangent, d.has_tangents, b.mask, s, m);
-      shade_phong_blinn_per_lane(tm.model, tm.cosn, m, lights, viewer, s, rgb);
+      shade_phong_blinn_per_lane(tm.model, tm.cosn, tm.uniform_n ? &tm.uniform : nullptr, m, lights,
+                                 viewer, s, rgb);
       return;
     }
     shade_phong_blinn(materials[d.material], lights, viewer, s, rgb);

@@ -24,8 +24,9 @@ struct MaterialLanes {
 
 // `cosn` is prepared for the range of the shader's exponent (cosn_exponent): Phong cosn(R·V, n),
 // Blinn cosn((N·H)^2, n/2) as in phong_blinn.h, so that the range bound is the bound of S.
+// `uniform` (when not null) replaces `cosn` for a material whose n is the same in every lane.
 inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedRange& cosn,
-                                       const MaterialLanes& m,
+                                       const cosn::Prepared* uniform, const MaterialLanes& m,
                                        std::span<const ShadingLight> lights, const Viewer& viewer,
                                        const SurfaceLanes& s, F8 rgb[3]) {
   using shading_detail::Vec8;
@@ -91,7 +92,7 @@ inline void shade_phong_blinn_per_lane(ShadingModel model, const cosn::PreparedR
     } else {
       x = fms(F8(2.0f) * ndl, ndv, dot(l, v));
     }
-    const F8 spec = cosn::eval(cosn, x, exponent) * weight;
+    const F8 spec = (uniform ? cosn::eval(*uniform, x) : cosn::eval(cosn, x, exponent)) * weight;
     for (int c = 0; c < 3; ++c) specular[c] = fma(F8(light.radiance[c]), spec, specular[c]);
   }
   for (int c = 0; c < 3; ++c) {

@@ -55,7 +55,9 @@ struct TexturedMaterial {
   ShadingModel model = ShadingModel::blinn;
   bool has_shininess = false;     // --shininess overrides the texture's n
   float shininess = 32.0f;
-  cosn::PreparedRange cosn;       // for every n the material's pixels can have
+  cosn::PreparedRange cosn;       // for every n the material's pixels can have (varying n)
+  bool uniform_n = false;         // n is the same everywhere (--shininess): `uniform` is used
+  cosn::Prepared uniform;         // prepared for cosn_exponent(model, shininess)
 };
 
 // uv sets of eight samples with their derivatives per pixel.
