@@ -13,8 +13,8 @@
 //   wrap             per axis on integer texel coordinates: repeat (i mod W), clamp_to_edge
 //                    (clamp to [0, W-1]), mirrored_repeat (period 2W, reflected).
 //
-// Texels are unorm16 (Texture), returned as floats in [0, 1]. Texel reads are plain loads per lane
-// (texels are 8 bytes apart at most; a gather per channel costs more than the loads).
+// Texels are unorm16 (Texture), returned as floats in [0, 1]. Texel reads are scalar loads per lane
+// into lane arrays (AVX2 has no 16-bit gather; one texel is up to four adjacent uint16).
 #pragma once
 
 #include <cstdint>

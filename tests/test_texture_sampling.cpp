@@ -314,7 +314,7 @@ TEST(TextureSampling, GrazingCheckerboardHasNoMoireWithMipmapsAndStaysSharpWhere
   EXPECT_GT(near_mip, 0.7 * near_ssaa);  // the edges are as sharp as with 16 samples a pixel
   double diff = 0.0;
   for (size_t i = 170 * 256; i < mipmapped.size(); ++i) diff += std::abs(mipmapped[i] - supersampled[i]);
-  // Measured 0.066: the single-sample render's aliased square edges; a blurred one is ~0.3.
+  // What remains is the single-sample render's aliased square edges; a blurred one is ~0.3.
   EXPECT_LT(diff / double(mipmapped.size() - 170 * 256), 0.1);
 }
 
