@@ -108,7 +108,9 @@ void run_render(const RenderArgs& a) {
   if (a.info) {
     std::printf("scene '%s'\n%s", a.scene.c_str(), describe_scene(scene).c_str());
     std::printf("cos^n per material (--cosn %s):\n", a.cosn.c_str());
-    print_choices(choose_cosn_methods(scene, options));
+    std::vector<ShininessRange> ranges;  // textured materials: n per pixel, as the render uses
+    textured_shininess_ranges(scene, ranges);
+    print_choices(choose_cosn_methods(scene, options, ranges));
     return;
   }
   if (a.output.empty()) throw Failure("no output file: give -o FILE (.png or .exr)");
