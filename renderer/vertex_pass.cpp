@@ -22,6 +22,8 @@ void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
   const glm::mat4& world = transform.world;
   const glm::mat4& clip_matrix = transform.clip_matrix;
   const glm::mat3& normal_matrix = transform.normal_matrix;
+  // A mirroring world matrix flips the bitangent N x T: the sign compensates.
+  const float mirror = glm::determinant(glm::mat3(world)) < 0.0f ? -1.0f : 1.0f;
   glm::vec3 lo = bounds.min, hi = bounds.max;
   for (size_t v = begin; v < end; ++v) {
     const glm::vec4 p(mesh.positions[v], 1.0f);
@@ -39,16 +41,24 @@ void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
       o[layout.color + 0] = c.r, o[layout.color + 1] = c.g, o[layout.color + 2] = c.b,
       o[layout.color + 3] = c.a;
     }
+    if (layout.uv0 >= 0) {
+      const glm::vec2 uv = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[v];
+      o[layout.uv0 + 0] = uv.x, o[layout.uv0 + 1] = uv.y;
+    }
+    if (layout.uv1 >= 0) {
+      const glm::vec2 uv = mesh.uvs1.empty() ? glm::vec2(0.0f) : mesh.uvs1[v];
+      o[layout.uv1 + 0] = uv.x, o[layout.uv1 + 1] = uv.y;
+    }
+    if (layout.tangent >= 0) {
+      // Tangents transform with the model matrix (they lie in the surface), w is the sign.
+      const glm::vec4 t = mesh.tangents.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 1.0f) : mesh.tangents[v];
+      const glm::vec3 tw = glm::mat3(world) * glm::vec3(t);
+      o[layout.tangent + 0] = tw.x, o[layout.tangent + 1] = tw.y, o[layout.tangent + 2] = tw.z,
+      o[layout.tangent + 3] = t.w * mirror;
+    }
   }
   bounds.min = lo, bounds.max = hi;
 }
 
-void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
-                        const VaryingLayout& layout, InstanceVertices& out) {
-  size_instance_vertices(mesh, layout, out);
-  Bounds bounds;
-  transform_vertices(mesh, instance_transform(world, clip_matrix), layout, 0,
-                     mesh.positions.size(), out, bounds);
-}
 
 }  // namespace specula

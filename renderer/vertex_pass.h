@@ -1,7 +1,7 @@
 // The vertex pass: an instance's mesh to clip-space positions and the varyings of
-// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour), and
-// the world-space bounds of the vertices it transformed. Split into ranges of vertices so that
-// several threads can share an instance.
+// renderer/scene_shader.h (world position, world normal by the inverse-transpose, colour, uv sets,
+// world tangent), and the world-space bounds of the vertices it transformed. Split into ranges of
+// vertices so that several threads can share an instance.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -40,9 +40,5 @@ void size_instance_vertices(const Mesh& mesh, const VaryingLayout& layout, Insta
 void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
                         const VaryingLayout& layout, std::size_t begin, std::size_t end,
                         InstanceVertices& out, Bounds& bounds);
-
-// Every vertex of `mesh`: size_instance_vertices, then transform_vertices over all.
-void transform_instance(const Mesh& mesh, const glm::mat4& world, const glm::mat4& clip_matrix,
-                        const VaryingLayout& layout, InstanceVertices& out);
 
 }  // namespace specula
