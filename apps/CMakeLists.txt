@@ -8,23 +8,22 @@ find_library(SLEEF_LIBRARY sleef)
 find_path(SLEEF_INCLUDE_DIR sleef.h)
 
 # Every .cpp in apps/ is part of the command line; subcommands register themselves (command.h).
+# The whole command line runs per lane set (cmake/lane_sets.cmake): a baseline main chooses the
+# set from the CPU (or SPECULA_LANES), so the one binary runs on every x86-64.
 file(GLOB SPECULA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(specula_cli ${SPECULA_APP_SOURCES})
-set_target_properties(specula_cli PROPERTIES OUTPUT_NAME specula)
-# The CPU check must run on CPUs without AVX.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpu_guard.cpp
-                            PROPERTIES COMPILE_OPTIONS "-mno-avx;-mno-avx2;-mno-fma")
-target_link_libraries(specula_cli PRIVATE specula_internal PkgConfig::OIIO CLI11::CLI11
-                                          benchmark::benchmark)
+add_library(specula_cli_usage INTERFACE)
+target_link_libraries(specula_cli_usage INTERFACE PkgConfig::OIIO CLI11::CLI11 benchmark::benchmark)
 if(SLEEF_LIBRARY AND SLEEF_INCLUDE_DIR)
-  target_compile_definitions(specula_cli PRIVATE SPECULA_HAVE_SLEEF=1)
-  target_include_directories(specula_cli PRIVATE ${SLEEF_INCLUDE_DIR})
-  target_link_libraries(specula_cli PRIVATE ${SLEEF_LIBRARY})
+  target_compile_definitions(specula_cli_usage INTERFACE SPECULA_HAVE_SLEEF=1)
+  target_include_directories(specula_cli_usage INTERFACE ${SLEEF_INCLUDE_DIR})
+  target_link_libraries(specula_cli_usage INTERFACE ${SLEEF_LIBRARY})
 endif()
-# glibc's vector math library: the libmvec powf peer of `specula cosn bench` (AVX2 build only).
-if(SPECULA_SIMD STREQUAL "avx2")
-  target_link_libraries(specula_cli PRIVATE mvec)
+# glibc's vector math library: the libmvec powf peer of `specula cosn bench` (AVX2 lanes only).
+if("avx2" IN_LIST SPECULA_LANE_SETS)
+  target_link_libraries(specula_cli_usage INTERFACE mvec)
 endif()
+specula_add_dispatched_executable(specula_cli OUTPUT_NAME specula SOURCES ${SPECULA_APP_SOURCES}
+                                  LIBRARIES specula_cli_usage)
 
 # Chart scripts run by the CLI (apps/python_script.h finds them in <bin>/../share/specula).
 file(GLOB SPECULA_CHART_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/plot_*.py)

@@ -1,4 +1,6 @@
 // The `specula` command line: render, cosn, profile. Each subcommand registers itself (command.h).
+// Everything in apps/ is compiled once per lane set; `main` here is that set's
+// (specula_main_<set>, apps/CMakeLists.txt), called by dispatch/dispatch_main.cpp.
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -7,7 +9,7 @@
 
 #include "apps/command.h"
 #include "apps/interruption.h"
-#include "shading/cpu_support.h"
+#include "specula/lane_path.h"
 
 namespace specula::cli {
 namespace {
@@ -25,11 +27,11 @@ CommandRegistration::CommandRegistration(int order, CommandSetup setup) {
 
 int main(int argc, char** argv) {
   using namespace specula::cli;
-  // The CPU was checked before static initialisation (cpu_guard.cpp).
+  // Compiled once per lane set; the baseline main (dispatch/dispatch_main.cpp) chose this one.
   CLI::App app{"specula: a CPU rasterizer with eight-wide Phong/Blinn shading and a library of "
                "fast cos^n approximations measured against exact pow"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("specula 0.1.0 (") + specula::lane_isa_name() + ")");
+  app.set_version_flag("--version", std::string("specula 0.1.0 (") + std::string(specula::lane_path().value()) + ")");
   auto commands = registry();
   std::stable_sort(commands.begin(), commands.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

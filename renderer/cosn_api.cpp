@@ -1,12 +1,16 @@
-// include/specula/cosn.h over the internal method library (shading/cosn/cosn.h). Every public
+// include/specula/cosn.h over the internal method library (shading/cosn/cosn.h) of the chosen
+// lane set (dispatch/lane_choice.h): the methods' entries are that set's code. Every public
 // function catches at the boundary: no exception leaves it (an allocation failure becomes an
 // error value).
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
 #include <string>
 
+#include "dispatch/lane_choice.h"
 #include "shading/cosn/cosn.h"
+#include "shading/cosn/method_support.h"
 #include "specula/cosn.h"
 
 namespace specula::cosn {
@@ -22,17 +26,32 @@ std::string number(double v) {
   return buffer;
 }
 
+std::span<const Method* const> methods_of_chosen_lanes() {
+  const Result<const LaneSet*>& lanes = chosen_lane_set();
+  return lanes ? (*lanes)->all_methods() : std::span<const Method* const>{};
+}
+
 std::string known_methods() {
   std::string known;
-  for (const Method* m : all_methods()) known += (known.empty() ? "" : ", ") + std::string(m->name);
+  for (const Method* m : methods_of_chosen_lanes()) known += (known.empty() ? "" : ", ") + std::string(m->name);
   return known;
 }
 }  // namespace
 
+std::string_view to_string(BoundKind kind) {
+  return kind == BoundKind::certified ? "certified" : "estimated";
+}
+
+double reference(double x, double n) {
+  if (!(x > 0.0)) return 0.0;  // x <= 0 or NaN
+  if (x >= 1.0) return 1.0;
+  return std::pow(x, detail::clamp_exponent(n));
+}
+
 std::vector<MethodInfo> list_methods() {
   try {
     std::vector<MethodInfo> out;
-    for (const Method* m : all_methods()) out.push_back(*m);
+    for (const Method* m : methods_of_chosen_lanes()) out.push_back(*m);
     return out;
   } catch (...) {
     return {};  // only an allocation failure: no method can be listed
@@ -46,7 +65,9 @@ BoundKind PreparedMethod::bound_kind() const { return state_->prepared.bound_kin
 
 Result<PreparedMethod> prepare(std::string_view method_name, double n) {
   try {
-    const Method* m = find_method(method_name);
+    const Result<const LaneSet*>& lanes = chosen_lane_set();
+    if (!lanes) return Error{lanes.error()};
+    const Method* m = (*lanes)->find_method(method_name);
     if (!m)
       return Error{"cos^n method '" + std::string(method_name) + "' is unknown (known: " +
                    known_methods() + ")"};

@@ -1,15 +1,16 @@
 // The public Renderer (include/specula/renderer.h): checks the caller's view and options, turns
-// them into FrameOptions, and draws through a reused SceneFrame on a persistent WorkerPool. No
-// exception leaves this file: each is turned into an error value here.
+// them into FrameOptions, and draws through the chosen lane set's ViewRenderer
+// (dispatch/lane_set.h) on a persistent WorkerPool. No exception leaves this file: each is
+// turned into an error value here.
 #include "specula/renderer.h"
 
 #include <algorithm>
-#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <thread>
 
-#include "renderer/scene_frame.h"
+#include "dispatch/lane_choice.h"
+#include "renderer/frame_options.h"
 #include "renderer/worker_pool.h"
 
 namespace specula {
@@ -44,33 +45,6 @@ void to_frame_options(const RenderOptions& in, int width, int height, int thread
   out.background = in.background;
 }
 
-void fill_report(const RenderResult& setup, const DrawResult& drawn, int threads,
-                 FrameReport& r) {
-  r.wall_seconds = setup.wall_seconds + drawn.wall_seconds;
-  r.setup_seconds = setup.stats.setup_seconds + setup.vertex_seconds;
-  r.raster_seconds = drawn.stats.raster_seconds;
-  r.shade_seconds = drawn.stats.shade_seconds;
-  r.resolve_seconds = drawn.stats.resolve_seconds;
-  r.triangles_in = setup.stats.triangles_in;
-  r.triangles_culled = setup.stats.triangles_culled;
-  r.triangles_clipped = setup.stats.triangles_clipped;
-  r.triangles_invalid = setup.stats.triangles_invalid;
-  r.triangles_rasterized = setup.stats.triangles_rasterized;
-  r.samples_shaded = drawn.stats.samples_shaded;
-  r.threads = threads;
-  r.materials.resize(setup.materials.size());
-  for (size_t i = 0; i < setup.materials.size(); ++i) {
-    const MaterialChoice& c = setup.materials[i];
-    MaterialReport& m = r.materials[i];
-    m.material = c.material;
-    m.method = c.method;
-    m.n = c.n;
-    m.bound = c.bound;
-    m.bound_certified = c.bound_certified;
-    m.bound_levels = c.bound_levels;
-  }
-}
-
 // Releases the busy flag when render() returns, however it returns.
 struct BusyGuard {
   std::atomic<bool>& busy;
@@ -84,14 +58,18 @@ struct Renderer::State {
   std::unique_ptr<WorkerPool> pool;
   std::atomic<bool> busy{false};
   std::atomic<bool> cancel{false};
-  SceneFrame frame;
+  std::unique_ptr<ViewRenderer> view_renderer;
   FrameOptions frame_options;
-  std::vector<unsigned char> band;  // one tile row of the whole image, for viewports
-  std::vector<float> band_depth;     // its depth, when a depth view is given
 };
 
 Renderer::Renderer(const RendererOptions& options) : state_(std::make_unique<State>()) {
   try {
+    const Result<const LaneSet*> lanes = chosen_lane_set();
+    if (!lanes) {
+      state_->status = Error{lanes.error()};
+      return;
+    }
+    state_->view_renderer = (*lanes)->make_view_renderer();
     if (options.executor) {
       if (!options.executor->submit)
         state_->status = Error{"executor: submit is empty"};
@@ -166,51 +144,9 @@ Status Renderer::render(const Scene& scene, const RenderOptions& options, const 
 
   try {
     to_frame_options(options, width, height, st.pool->size(), st.frame_options);
-    st.frame.prepare(scene, st.frame_options);
-    raster::Target target;
-    target.format = view.format == PixelFormat::rgba8_srgb ? raster::Target::Format::rgba8_srgb
-                                                           : raster::Target::Format::rgba32f_linear;
-    DrawResult drawn;
-    if (whole || (vp.x == 0 && vp.y == 0 && view.width == width && view.height == height)) {
-      target.pixels = view.pixels;
-      target.row_stride_bytes = view.row_stride_bytes;
-      if (depth) target.depth = depth->depth, target.depth_row_stride_bytes = depth->row_stride_bytes;
-      drawn = st.frame.draw(target, *st.pool, {}, &st.cancel);
-    } else {
-      // One tile row of the whole image at a time into the band, then the view's part of it out.
-      const int band_rows = st.frame.tile_rows_in_pixels();
-      const std::size_t band_stride = static_cast<std::size_t>(width) * pixel_bytes;
-      st.band.resize(band_stride * static_cast<std::size_t>(band_rows));
-      target.pixels = st.band.data();
-      target.row_stride_bytes = band_stride;
-      if (depth) {
-        st.band_depth.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(band_rows));
-        target.depth = st.band_depth.data();
-        target.depth_row_stride_bytes = static_cast<std::size_t>(width) * sizeof(float);
-      }
-      const int end_y = vp.y + view.height;
-      for (int row0 = vp.y - vp.y % band_rows; row0 < end_y && !drawn.cancelled; row0 += band_rows) {
-        target.first_row = row0;
-        const DrawResult part = st.frame.draw(target, *st.pool, {row0, row0 + band_rows}, &st.cancel);
-        drawn.stats += part.stats;
-        drawn.wall_seconds += part.wall_seconds;
-        drawn.cancelled = part.cancelled;
-        for (int y = std::max(row0, vp.y); y < std::min(row0 + band_rows, end_y); ++y) {
-          std::memcpy(static_cast<unsigned char*>(view.pixels) +
-                          static_cast<std::size_t>(y - vp.y) * view.row_stride_bytes,
-                      st.band.data() + static_cast<std::size_t>(y - row0) * band_stride +
-                          static_cast<std::size_t>(vp.x) * pixel_bytes,
-                      static_cast<std::size_t>(view.width) * pixel_bytes);
-          if (depth)
-            std::memcpy(reinterpret_cast<unsigned char*>(depth->depth) +
-                            static_cast<std::size_t>(y - vp.y) * depth->row_stride_bytes,
-                        &st.band_depth[static_cast<std::size_t>(y - row0) * width + vp.x],
-                        static_cast<std::size_t>(view.width) * sizeof(float));
-        }
-      }
-    }
-    if (drawn.cancelled) return Error{"cancelled"};
-    if (report) fill_report(st.frame.prepared(), drawn, st.pool->size(), *report);
+    if (!st.view_renderer->render(scene, st.frame_options, view, depth,
+                                  whole ? Viewport{} : vp, *st.pool, &st.cancel, report))
+      return Error{"cancelled"};
   } catch (const std::invalid_argument& e) {
     return Error{e.what()};
   } catch (const std::bad_alloc&) {

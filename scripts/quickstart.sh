@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's two Quick start commands.
 #   scripts/quickstart.sh demo   install what is missing, build Release, run the main job
-#   scripts/quickstart.sh test   install what is missing, build the three CI configurations
-#                                (Release AVX2, scalar lanes, ASan+UBSan) and run ctest in each
+#   scripts/quickstart.sh test   install what is missing, build the two CI configurations
+#                                (Release with both lane sets, whose ctest runs every test once
+#                                per set; ASan+UBSan with the AVX2 set) and run ctest in each
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -25,12 +26,9 @@ case "${1:-}" in
     echo "$root/out/default.png"
     ;;
   test)
-    configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=avx2 \
+    configure_and_build build-release -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=dispatch \
       -DSPECULA_WARNINGS_AS_ERRORS=ON
     ctest --test-dir build-release --output-on-failure -j "$jobs"
-    configure_and_build build-scalar -DCMAKE_BUILD_TYPE=Release -DSPECULA_SIMD=scalar \
-      -DSPECULA_BUILD_BENCH=OFF
-    ctest --test-dir build-scalar --output-on-failure -j "$jobs"
     # No SPECULA_WARNINGS_AS_ERRORS here: in code the sanitizers instrument GCC 12 reports false
     # positives (-Wmaybe-uninitialized inside std::function, -Wmismatched-new-delete on a test's
     # malloc-based operator new) that the Release build does not.

@@ -1,14 +1,11 @@
-// Whether this CPU can run the lane implementation the library was built with.
+// What the CPU offers the lane sets (dispatch/lane_choice.h).
 #pragma once
 
 namespace specula {
 
-// True when the CPU supports everything the configured lanes use (AVX2 and FMA for the avx2
-// build; always true for the scalar build). Safe to call on any x86-64 CPU: its translation
-// unit is compiled without AVX, so nothing here can raise SIGILL.
-bool cpu_supports_lanes();
-
-// "avx2" or "scalar": the lane implementation compiled in.
-const char* lane_isa_name();
+// True when the CPU (and the OS, for the ymm state) supports AVX2 and FMA, everything the AVX2
+// lanes use. Safe to call on any x86-64 CPU: its translation unit is baseline glue, compiled
+// without AVX, so nothing here can raise SIGILL.
+bool cpu_has_avx2_fma();
 
 }  // namespace specula

@@ -1,14 +1,31 @@
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
 
+# Every test runs once per lane set (docs/design.md "Lane dispatch"): each tests/test_*.cpp is
+# built per set against specula_internal_<set> (the set's lane code called directly, compiled
+# with its flags), and ctest runs it with SPECULA_LANES=<set>, so the public API and the command
+# line it calls take the same path. The first set's executables keep the plain names
+# (test_lanes); the others get the set as suffix (test_lanes_portable) and as ctest prefix
+# (portable.Lanes.*). Every test also carries its set as a label.
 # Test-only code shared by several tests (the oracle rasterizer, the double reference renderer).
 file(GLOB SPECULA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(specula_test_support STATIC ${SPECULA_TEST_SUPPORT})
-target_link_libraries(specula_test_support PUBLIC specula_internal GTest::gtest)
-target_include_directories(specula_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(specula_test_support PUBLIC
-  SPECULA_MODELS_DIR="${SPECULA_MODELS_DIR}"
-  $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
+foreach(set ${SPECULA_LANE_SETS})
+  if(set STREQUAL SPECULA_FIRST_LANE_SET)
+    set(SPECULA_TEST_SUFFIX_${set} "")
+    set(SPECULA_TEST_PREFIX_${set} "")
+  else()
+    set(SPECULA_TEST_SUFFIX_${set} _${set})
+    set(SPECULA_TEST_PREFIX_${set} ${set}.)
+  endif()
+  add_library(specula_test_support${SPECULA_TEST_SUFFIX_${set}} STATIC ${SPECULA_TEST_SUPPORT})
+  target_link_libraries(specula_test_support${SPECULA_TEST_SUFFIX_${set}} PUBLIC
+                        specula_internal_${set} specula_lane_sets_built GTest::gtest)
+  target_include_directories(specula_test_support${SPECULA_TEST_SUFFIX_${set}} PUBLIC
+                             ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(specula_test_support${SPECULA_TEST_SUFFIX_${set}} PUBLIC
+    SPECULA_MODELS_DIR="${SPECULA_MODELS_DIR}"
+    $<$<TARGET_EXISTS:specula_cli>:SPECULA_CLI_PATH="$<TARGET_FILE:specula_cli>">)
+endforeach()
 
 # ctest labels, chosen per test executable, for `ctest -L` / `-LE`: each test is `fast` or `slow`
 # (one of its cases takes more than about 5 s in Release on the 2-core build VM), plus `threads`
@@ -19,30 +36,37 @@ set(SPECULA_THREADS_TESTS test_gltf_render test_public_renderer test_render_cli)
 set(SPECULA_MODELS_TESTS test_cosn_auto test_gltf_cli test_gltf_models test_gltf_render
                          test_render_models)
 
-# One executable per tests/test_*.cpp, each test case registered with ctest.
+# One executable per tests/test_*.cpp and lane set, each test case registered with ctest.
 file(GLOB SPECULA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${SPECULA_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE specula_test_support GTest::gtest_main)
   if(name IN_LIST SPECULA_SLOW_TESTS)
-    set(labels slow)
+    set(name_labels slow)
   else()
-    set(labels fast)
+    set(name_labels fast)
   endif()
   if(name IN_LIST SPECULA_THREADS_TESTS)
-    list(APPEND labels threads)
+    list(APPEND name_labels threads)
   endif()
   if(name IN_LIST SPECULA_MODELS_TESTS)
-    list(APPEND labels models)
+    list(APPEND name_labels models)
   endif()
-  # The labels are set by a script ctest runs after the discovered tests' own, on the list
-  # discovery leaves in ${name}_TESTS: gtest_discover_tests's PROPERTIES would split a list value.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-  set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
-  file(WRITE ${labels_script}
-       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
+  foreach(set ${SPECULA_LANE_SETS})
+    set(target ${name}${SPECULA_TEST_SUFFIX_${set}})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE specula_test_support${SPECULA_TEST_SUFFIX_${set}}
+                                            GTest::gtest_main)
+    set(labels ${name_labels} ${set})
+    # The labels are set by a script ctest runs after the discovered tests' own, on the list
+    # discovery leaves in ${target}_TESTS: gtest_discover_tests's PROPERTIES would split a list.
+    gtest_discover_tests(${target} TEST_PREFIX "${SPECULA_TEST_PREFIX_${set}}"
+                         DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT SPECULA_LANES=${set})
+    set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+    file(WRITE ${labels_script}
+         "if(${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
+  endforeach()
 endforeach()
 
 # Comments state contracts and reasons, never history (scripts/check_comments.py), and the
@@ -56,8 +80,10 @@ set_tests_properties(CommentsStateContracts CommentsCheckerSelfTest PROPERTIES L
 # The committed cos^n accuracy table (`specula cosn accuracy --csv`), checked by
 # test_cosn_accuracy; the README's table must be what scripts/cosn_tables.py writes from it.
 set(SPECULA_COSN_ACCURACY_CSV ${PROJECT_SOURCE_DIR}/docs/data/cosn_accuracy.csv)
-target_compile_definitions(test_cosn_accuracy PRIVATE
-  SPECULA_COSN_ACCURACY_CSV="${SPECULA_COSN_ACCURACY_CSV}")
+foreach(set ${SPECULA_LANE_SETS})
+  target_compile_definitions(test_cosn_accuracy${SPECULA_TEST_SUFFIX_${set}} PRIVATE
+    SPECULA_COSN_ACCURACY_CSV="${SPECULA_COSN_ACCURACY_CSV}")
+endforeach()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME CosnTables.ReadmeTableIsGeneratedFromTheCommittedCsv
@@ -90,5 +116,7 @@ endif()
 
 # report.html in headless Chromium (tests/test_report_browser.cpp): where the screenshot of the
 # page it checks is written, for a person to look at.
-target_compile_definitions(test_report_browser PRIVATE
-  SPECULA_REPORT_SCREENSHOT="${CMAKE_CURRENT_BINARY_DIR}/report-browser-screenshot.png")
+foreach(set ${SPECULA_LANE_SETS})
+  target_compile_definitions(test_report_browser${SPECULA_TEST_SUFFIX_${set}} PRIVATE
+    SPECULA_REPORT_SCREENSHOT="${CMAKE_CURRENT_BINARY_DIR}/report-browser-screenshot${SPECULA_TEST_SUFFIX_${set}}.png")
+endforeach()

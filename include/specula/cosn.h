@@ -61,6 +61,7 @@ struct MethodInfo {
 };
 
 // Every method, in a stable order (references first, then roughly from most to least accurate).
+// Empty when no lane set can run here (lane_path() says why; prepare() returns that error).
 SPECULA_API std::vector<MethodInfo> list_methods();
 
 class PreparedMethod;

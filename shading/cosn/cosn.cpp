@@ -1,5 +1,5 @@
-// The method registry, the double reference, and the sampled error estimate shared by methods
-// whose bound is not derived analytically.
+// The method registry and the sampled error estimate shared by methods whose bound is not
+// derived analytically (the double reference is public glue: renderer/cosn_api.cpp).
 #include "shading/cosn/cosn.h"
 
 #include <algorithm>
@@ -33,16 +33,6 @@ const Method* find_method(std::string_view name) {
   for (const Method* m : kMethods)
     if (m->name == name) return m;
   return nullptr;
-}
-
-std::string_view to_string(BoundKind kind) {
-  return kind == BoundKind::certified ? "certified" : "estimated";
-}
-
-double reference(double x, double n) {
-  if (!(x > 0.0)) return 0.0;  // x <= 0 or NaN
-  if (x >= 1.0) return 1.0;
-  return std::pow(x, detail::clamp_exponent(n));
 }
 
 namespace detail {
