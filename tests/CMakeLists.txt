@@ -69,6 +69,12 @@ foreach(src ${SPECULA_TESTS})
   endforeach()
 endforeach()
 
+# An unknown SPECULA_LANES value is an error value from the library (tests/test_lane_path.cpp).
+add_test(NAME LanePathForcedToAnUnknownValue
+         COMMAND test_lane_path --gtest_filter=LanePath.UnknownForcedPathIsAnErrorValueEverywhere)
+set_tests_properties(LanePathForcedToAnUnknownValue PROPERTIES
+                     ENVIRONMENT SPECULA_LANES=sse9 LABELS fast)
+
 # Comments state contracts and reasons, never history (scripts/check_comments.py), and the
 # checker's own samples of what must and must not be reported.
 add_test(NAME CommentsStateContracts

@@ -1,5 +1,6 @@
 // The lane dispatch (docs/design.md "Lane dispatch"): lane_path() names the path SPECULA_LANES
-// forces (ctest runs this test once per lane set with it set), and the command line renders
+// forces (ctest runs this test once per lane set with it set), any other value is an error
+// value from every call that needs lanes, and the command line renders
 // the same bytes on the AVX2 and the portable path: built-in scenes with and without
 // supersampling and a glTF model.
 #include <gtest/gtest.h>
@@ -32,6 +33,23 @@ TEST(LanePath, IsTheForcedPathOrTheBestTheCpuRuns) {
   }
   EXPECT_TRUE(Renderer().status().ok());
   EXPECT_FALSE(cosn::list_methods().empty());
+}
+
+// Run by ctest with SPECULA_LANES=sse9 (tests/CMakeLists.txt); skips under the other values.
+TEST(LanePath, UnknownForcedPathIsAnErrorValueEverywhere) {
+  const char* forced = std::getenv("SPECULA_LANES");
+  const std::string value = forced ? forced : "";
+  if (value.empty() || value == "avx2" || value == "portable")
+    GTEST_SKIP() << "needs SPECULA_LANES set to an unknown value";
+  const std::string message = "SPECULA_LANES='" + value + "' is neither avx2 nor portable";
+  const Result<std::string_view> path = lane_path();
+  ASSERT_FALSE(path.ok());
+  EXPECT_EQ(path.error(), message);
+  EXPECT_EQ(Renderer().status().error(), message);
+  const Result<cosn::PreparedMethod> prepared = cosn::prepare("exact", 8.0);
+  ASSERT_FALSE(prepared.ok());
+  EXPECT_EQ(prepared.error(), message);
+  EXPECT_TRUE(cosn::list_methods().empty());
 }
 
 class LanePathCli : public CliTest {
