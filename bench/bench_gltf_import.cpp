@@ -1,6 +1,7 @@
 // glTF import speed: the ~1M-triangle MetalRoughSpheresNoTextures (target: under one second on
-// one core; the importer is single-threaded) and a small textured model (Duck), from the shared
-// models folder. Each iteration is a full import_gltf: file read, JSON parse, validation, decode.
+// one core; the importer is single-threaded), a small textured model (Duck) and Avocado (three
+// 2048x2048 PNG textures: decode, unorm16 conversion and mip levels), from the shared models
+// folder. Each iteration is a full import_gltf: file read, JSON parse, validation, decode.
 //   build/bin/bench_gltf_import --benchmark_repetitions=5
 // The models folder is the CMake cache variable SPECULA_MODELS_DIR (as for the tests).
 #include "scene/gltf_import.h"
@@ -36,6 +37,7 @@ BENCHMARK_CAPTURE(import_model, MetalRoughSpheresNoTextures,
                   "MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(import_model, Duck, "Duck/glTF/Duck.gltf")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(import_model, Avocado, "Avocado/glTF/Avocado.gltf")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
