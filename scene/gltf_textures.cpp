@@ -123,21 +123,23 @@ int GltfTextures::convert(const std::string& where, int index, TextureUse use, f
     color_table[v] = use == TextureUse::srgb_color ? uint16_t(std::lround(srgb_to_linear(c) * 65535.0))
                                                     : linear_table[v];
   }
-  std::vector<uint16_t> samples(count * channels);
-  std::memcpy(samples.data(), image.image.data(), image.image.size());
+  // The decoded samples are native uint16 in image.image (read with memcpy: it is byte storage).
+  const unsigned char* samples = image.image.data();
+  auto in = [&](size_t i) {
+    uint16_t v;
+    std::memcpy(&v, samples + i * sizeof(uint16_t), sizeof v);
+    return std::min<size_t>(v, size_t(max_in));
+  };
   t.texels.resize(count * 4);
-  for (size_t i = 0; i < count; ++i) {
-    const uint16_t* s = &samples[i * channels];
-    uint16_t* d = &t.texels[i * 4];
-    auto clamp_in = [&](uint16_t v) { return std::min<size_t>(v, size_t(max_in)); };
+  uint16_t* d = t.texels.data();
+  for (size_t i = 0; i < count; ++i, d += 4) {
+    const size_t s = i * size_t(channels);
     if (channels <= 2) {
-      d[0] = d[1] = d[2] = color_table[clamp_in(s[0])];
+      d[0] = d[1] = d[2] = color_table[in(s)];
     } else {
-      for (int c = 0; c < 3; ++c) d[c] = color_table[clamp_in(s[c])];
+      for (size_t c = 0; c < 3; ++c) d[c] = color_table[in(s + c)];
     }
-    d[3] = channels == 2 ? linear_table[clamp_in(s[1])]
-           : channels == 4 ? linear_table[clamp_in(s[3])]
-                           : uint16_t(65535);
+    d[3] = channels == 2 ? linear_table[in(s + 1)] : channels == 4 ? linear_table[in(s + 3)] : uint16_t(65535);
   }
   const MipContent content = use == TextureUse::normal_map ? MipContent::normal_map
                              : alpha_cutoff >= 0.0f        ? MipContent::alpha_coverage

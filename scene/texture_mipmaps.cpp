@@ -1,75 +1,89 @@
 // Mip levels (contract in texture_mipmaps.h and at Texture::mip_levels).
 //
 // Each level is computed from the stored unorm16 texels of the level above it, exactly in
-// integers: a source texel's weight under a destination footprint is an integer overlap W with
-// sum W = source size per axis, so a destination texel is N / D with D = from_w * from_h; it is
-// rounded to nearest, ties up: (N + D / 2) / D.
+// integers: a source texel's weight under a destination footprint is an integer W_x * W_y (see
+// Footprint), so a destination texel is N / D with D the product of the per-axis weight totals;
+// it is rounded to nearest, ties up: floor((N + floor(D / 2)) / D).
 #include "scene/texture_mipmaps.h"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <numeric>
 
 namespace specula {
 namespace {
 
-// Integer weights of source texels [first, first + 3) under destination texel i when `from`
-// texels shrink to `to` = max(1, from / 2): the footprint [i from, (i + 1) from) measured in
-// units where source texel s is [s to, (s + 1) to). The weights sum to `from`; at most 3 are
-// non-zero (the footprint is at most 3 source texels long).
+// Integer weights of source texels [first, first + count) under destination texel i when `from`
+// texels shrink to `to` = max(1, from / 2): the overlaps of the footprint [i from, (i + 1) from)
+// with source texel s = [s to, (s + 1) to), divided by g = gcd(from, to) (every boundary is a
+// multiple of g). The weights sum to from / g; count <= 3 (a footprint is at most 3 texels long).
 struct Footprint {
-  int first = 0;
+  int first = 0, count = 0;
   std::array<uint32_t, 3> weights{};
 };
-std::vector<Footprint> footprints(int from, int to) {
-  std::vector<Footprint> out(static_cast<size_t>(to));
+struct Footprints {
+  std::vector<Footprint> texels;
+  uint32_t total = 0;  // from / g, the sum of each footprint's weights
+};
+Footprints footprints(int from, int to) {
+  const int64_t g = std::gcd(from, to);
+  Footprints out{std::vector<Footprint>(static_cast<size_t>(to)), uint32_t(from / g)};
   for (int i = 0; i < to; ++i) {
     const int64_t a = int64_t(i) * from, b = int64_t(i + 1) * from;
-    Footprint& f = out[size_t(i)];
+    Footprint& f = out.texels[size_t(i)];
     f.first = int(a / to);
-    for (int k = 0; k < 3; ++k) {
-      const int64_t s = f.first + k;
-      const int64_t lo = std::max(a, s * to), hi = std::min(b, (s + 1) * to);
-      f.weights[size_t(k)] = s < from && hi > lo ? uint32_t(hi - lo) : 0u;
-    }
+    for (int64_t s = f.first; s < from && s * to < b; ++s, ++f.count)
+      f.weights[size_t(f.count)] = uint32_t((std::min(b, (s + 1) * to) - std::max(a, s * to)) / g);
   }
   return out;
 }
 
-// The area average of `src` (w x h, `c` channels) at max(1, w/2) x max(1, h/2), separably:
-// rows first into uint32 sums (at most 16384 * 65535), then columns into uint64.
-TextureLevel downsample(int width, int height, int c, const std::vector<uint16_t>& src) {
-  const int w = std::max(1, width / 2), h = std::max(1, height / 2);
-  const std::vector<Footprint> fx = footprints(width, w), fy = footprints(height, h);
-  std::vector<uint32_t> rows(size_t(w) * height * c);
-  for (int y = 0; y < height; ++y) {
-    const uint16_t* in = src.data() + size_t(y) * width * c;
-    uint32_t* out = rows.data() + size_t(y) * w * c;
-    for (int x = 0; x < w; ++x) {
-      const Footprint& f = fx[size_t(x)];
-      const uint16_t* s = in + size_t(f.first) * c;
-      const int count = f.first + 3 <= width ? 3 : width - f.first;
-      for (int ch = 0; ch < c; ++ch) {
-        uint32_t sum = 0;
-        for (int k = 0; k < count; ++k) sum += f.weights[size_t(k)] * s[k * c + ch];
-        out[size_t(x) * c + ch] = sum;
-      }
+// Row sums of source row `in` (c channels) under the footprints fx: at most 16384 * 65535.
+void sum_row(const uint16_t* in, int c, const std::vector<Footprint>& fx, uint32_t* out) {
+  for (size_t x = 0; x < fx.size(); ++x) {
+    const Footprint& f = fx[x];
+    const uint16_t* s = in + size_t(f.first) * c;
+    for (int ch = 0; ch < c; ++ch) {
+      uint32_t sum = 0;
+      for (int k = 0; k < f.count; ++k) sum += f.weights[size_t(k)] * s[k * c + ch];
+      out[x * c + ch] = sum;
     }
   }
-  const uint64_t den = uint64_t(width) * uint64_t(height);
-  TextureLevel level{w, h, std::vector<uint16_t>(size_t(w) * h * c)};
+}
+
+// N / D rounded to nearest, ties up, by a shift where D is a power of two.
+void store_rounded(const uint64_t* sums, size_t count, uint64_t den, uint16_t* out) {
+  if (std::has_single_bit(den)) {
+    const int shift = std::countr_zero(den);
+    for (size_t i = 0; i < count; ++i) out[i] = uint16_t((sums[i] + den / 2) >> shift);
+  } else {
+    for (size_t i = 0; i < count; ++i) out[i] = uint16_t((sums[i] + den / 2) / den);
+  }
+}
+
+// The area average of `src` (width x height, `c` channels) at max(1, width/2) x
+// max(1, height/2), separably: per destination row, the row sums of its (at most 3) source rows,
+// then their weighted sum in uint64.
+TextureLevel downsample(int width, int height, int c, const std::vector<uint16_t>& src) {
+  const int w = std::max(1, width / 2), h = std::max(1, height / 2);
+  const Footprints fx = footprints(width, w), fy = footprints(height, h);
+  const uint64_t den = uint64_t(fx.total) * fy.total;
   const size_t row = size_t(w) * c;
+  TextureLevel level{w, h, std::vector<uint16_t>(size_t(w) * h * c)};
+  std::vector<uint32_t> rows(3 * row);
   std::vector<uint64_t> sums(row);
   for (int y = 0; y < h; ++y) {
-    const Footprint& f = fy[size_t(y)];
-    std::fill(sums.begin(), sums.end(), 0);
-    for (int k = 0; k < 3 && f.first + k < height; ++k) {
-      const uint64_t weight = f.weights[size_t(k)];
-      const uint32_t* in = rows.data() + size_t(f.first + k) * row;
-      for (size_t i = 0; i < row; ++i) sums[i] += weight * in[i];
+    const Footprint& f = fy.texels[size_t(y)];
+    for (int k = 0; k < f.count; ++k)
+      sum_row(src.data() + size_t(f.first + k) * width * c, c, fx.texels, rows.data() + size_t(k) * row);
+    for (size_t i = 0; i < row; ++i) {
+      uint64_t sum = 0;
+      for (int k = 0; k < f.count; ++k) sum += uint64_t(f.weights[size_t(k)]) * rows[size_t(k) * row + i];
+      sums[i] = sum;
     }
-    uint16_t* out = level.texels.data() + size_t(y) * row;
-    for (size_t i = 0; i < row; ++i) out[i] = uint16_t((sums[i] + den / 2) / den);
+    store_rounded(sums.data(), row, den, level.texels.data() + size_t(y) * row);
   }
   return level;
 }

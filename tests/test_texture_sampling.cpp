@@ -118,6 +118,51 @@ TEST(TextureMipmaps, SizesHalveRoundingDownAndLevelsAreAreaAverages) {
   EXPECT_NEAR(t.mip_levels[1].texels[0], 7 * 4000.0, 1.0);
 }
 
+// Level l+1 by brute force from the stored level l (w x h): on a grid of (w * w') x (h * h')
+// cells, cell (X, Y) lies in source texel (X / w', Y / h') and destination texel (X / w, Y / h),
+// so a destination texel is the mean of its w * h cells' source values, rounded half up.
+std::vector<uint16_t> brute_force_level(int w, int h, const std::vector<uint16_t>& src) {
+  const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+  std::vector<uint64_t> sums(size_t(w2) * h2 * 4, 0);
+  for (int Y = 0; Y < h * h2; ++Y)
+    for (int X = 0; X < w * w2; ++X)
+      for (int c = 0; c < 4; ++c)
+        sums[(size_t(Y / h) * w2 + X / w) * 4 + c] += src[(size_t(Y / h2) * w + X / w2) * 4 + c];
+  const uint64_t cells = uint64_t(w) * h;
+  std::vector<uint16_t> out(sums.size());
+  for (size_t i = 0; i < sums.size(); ++i) out[i] = uint16_t((2 * sums[i] + cells) / (2 * cells));
+  return out;
+}
+
+TEST(TextureMipmaps, LevelsAreExactAreaAveragesOfTheStoredLevelAboveRoundedHalfUp) {
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{8, 8}, {5, 3}, {7, 13}, {1, 9}, {12, 1}, {11, 6}}) {
+    const Texture t = random_texture(w, h, unsigned(w * 100 + h));
+    int above_w = t.width, above_h = t.height;
+    const std::vector<uint16_t>* above = &t.texels;
+    for (const TextureLevel& l : t.mip_levels) {
+      ASSERT_EQ(l.texels, brute_force_level(above_w, above_h, *above)) << w << "x" << h << " level " << l.width << "x" << l.height;
+      above_w = l.width, above_h = l.height, above = &l.texels;
+    }
+  }
+  // Ties round up, and each level is made from the rounded level above: 2x2 blocks of sums
+  // 2, 2, 2, 0 give level 1 = (1, 1, 1, 0) (0.5 rounds to 1) and level 2 = round(3/4) = 1, where
+  // the mean of level 0 would be 6/16.
+  Texture t;
+  t.width = 4, t.height = 4, t.channels = 4;
+  const int block_sums[4] = {2, 2, 2, 0};
+  t.texels.assign(16 * 4, 0);
+  for (int b = 0; b < 4; ++b)
+    for (int k = 0; k < block_sums[b]; ++k) {
+      const int x = (b % 2) * 2 + k, y = (b / 2) * 2;
+      t.texels[size_t(y * 4 + x) * 4] = 1;
+    }
+  build_mipmaps(t);
+  ASSERT_EQ(t.mip_levels.size(), 2u);
+  EXPECT_EQ(t.mip_levels[0].texels[0], 1);
+  EXPECT_EQ(t.mip_levels[0].texels[12], 0);
+  EXPECT_EQ(t.mip_levels[1].texels[0], 1);
+}
+
 TEST(TextureMipmaps, NormalMapLevelsAreUnitAndKeepTheLostLengthInAlpha) {
   Texture t;
   t.width = 2, t.height = 1, t.channels = 4;
