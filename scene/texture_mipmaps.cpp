@@ -34,7 +34,7 @@ Footprints footprints(int from, int to) {
     const int64_t a = int64_t(i) * from, b = int64_t(i + 1) * from;
     Footprint& f = out.texels[size_t(i)];
     f.first = int(a / to);
-    for (int64_t s = f.first; s < from && s * to < b; ++s, ++f.count)
+    for (int64_t s = f.first; s < from && s * to < b && f.count < 3; ++s, ++f.count)
       f.weights[size_t(f.count)] = uint32_t((std::min(b, (s + 1) * to) - std::max(a, s * to)) / g);
   }
   return out;

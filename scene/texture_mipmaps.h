@@ -1,5 +1,7 @@
-// Mip levels of a Texture (the rule at specula::Texture::mip_levels), with the two adjustments
-// glTF materials need:
+// Mip levels of a Texture (the rule at specula::Texture::mip_levels): each level is the exact
+// area average of the stored unorm16 level above it, rounded to nearest with ties up. With the
+// two adjustments glTF materials need (normals in float, the alpha scale in double; both rounded
+// to nearest unorm16):
 //  - normal maps: each level's xyz (decoded as 2c - 1) is renormalised, and the length of the
 //    averaged (unnormalised) normal is kept in the alpha channel: Toksvig's measure of the
 //    variance the level lost (M. Toksvig, "Mipmapping Normal Maps", JGT 10(3), 2005);
