@@ -8,10 +8,10 @@ fast cos^n approximations, over its public C++ API (the extension specula._core)
 
 Errors from the library raise specula.Error (a RuntimeError) with its message.
 """
-from ._core import (Error, Renderer, Scene, builtin_scene, builtin_scene_names, load_gltf,
-                    render, version)
+from ._core import (Error, Renderer, Scene, builtin_scene, builtin_scene_names, lane_path,
+                    load_gltf, render, version)
 from . import cosn
 
 __version__ = version()
-__all__ = ["Error", "Renderer", "Scene", "builtin_scene", "builtin_scene_names", "load_gltf",
-           "render", "version", "cosn"]
+__all__ = ["Error", "Renderer", "Scene", "builtin_scene", "builtin_scene_names", "lane_path",
+           "load_gltf", "render", "version", "cosn"]

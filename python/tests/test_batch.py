@@ -1,6 +1,7 @@
 """python3 -m specula.batch on a loopback LocalCluster of 2 workers: 40 frames, one worker killed
 while it renders, every frame still written and byte-identical to a local render, broken lines
-failing alone, a rerun skipping what is complete, and a worker of another version refusing."""
+failing alone, a rerun skipping what is complete (and redoing what workers on the other lane
+path rendered), and a worker of another version refusing."""
 import faulthandler
 import json
 import os
@@ -134,3 +135,53 @@ def test_command_line_reports_failures_and_exit_status(tmp_path):
     usage = subprocess.run([sys.executable, "-m", "specula.batch", str(tmp_path / "none.jsonl"),
                             "--out", str(tmp_path)], capture_output=True, text=True, timeout=60)
     assert usage.returncode == 2 and "none.jsonl: no such file" in usage.stderr
+
+
+def test_lane_path_names_the_lanes_this_process_renders_with():
+    assert specula.lane_path() in ("avx2", "portable")
+    forced = os.environ.get("SPECULA_LANES")
+    if forced:
+        assert specula.lane_path() == forced
+
+
+def test_worker_returns_its_lane_path_and_the_key_depends_on_it():
+    data, lanes = worker.render_frame(specula.version(), "h", "sphere:200", None, -1,
+                                      {"width": 8, "height": 8}, 1, {})
+    assert data.startswith(b"\x89PNG") and lanes == specula.lane_path()
+    from specula.batch import manifest as manifest_file
+    frame = manifest_file.parse_line('{"scene": "sphere:200", "width": 8, "height": 8}', 1, ".")
+    keys = {manifest_file.frame_key("h", frame, specula.version(), p) for p in ("avx2", "portable")}
+    assert len(keys) == 2
+
+
+def test_frames_from_workers_on_the_other_lane_path_are_rendered_again_on_resume(tmp_path):
+    if specula.lane_path() != "avx2":
+        pytest.skip("needs a client on the AVX2 lanes to run workers on the portable ones")
+    manifest = tmp_path / "m.jsonl"
+    manifest.write_text("".join(json.dumps({"scene": "sphere:500", "width": 24, "height": 16,
+                                            "out": f"f{i}.png", "threads": 1}) + "\n"
+                                for i in range(3)))
+    out = tmp_path / "out"
+    os.environ["SPECULA_LANES"] = "portable"  # inherited by the worker processes only
+    try:
+        cluster, client = start_local_cluster(1)
+    finally:
+        del os.environ["SPECULA_LANES"]
+    try:
+        first = run_batch(str(manifest), str(out), client, progress=None)
+        assert sorted(first.rendered) == ["f0.png", "f1.png", "f2.png"] and not first.failed
+        portable = {name: (out / name).read_bytes() for name in first.rendered}
+    finally:
+        client.close()
+        cluster.close()
+    cluster, client = start_local_cluster(1)
+    try:
+        again = run_batch(str(manifest), str(out), client, progress=None)
+        assert sorted(again.rendered) == ["f0.png", "f1.png", "f2.png"] and not again.skipped
+        for name, data in portable.items():  # the two paths give the same bytes
+            assert (out / name).read_bytes() == data, name
+        third = run_batch(str(manifest), str(out), client, progress=None)
+        assert not third.rendered and len(third.skipped) == 3
+    finally:
+        client.close()
+        cluster.close()

@@ -135,9 +135,11 @@ def scene_payload(path):
     return digest.hexdigest(), payload
 
 
-def frame_key(scene_hash, frame, version):
-    """The hash stored beside a finished frame: scene content, options and specula version."""
+def frame_key(scene_hash, frame, version, lane_path):
+    """The hash stored beside a finished frame: scene content, options, specula version and the
+    lane path (specula.lane_path()) of the worker that rendered it."""
     canonical = json.dumps({"scene": scene_hash, "scene_index": frame.scene_index,
-                            "options": frame.options, "version": version, "format": "png-rgb8"},
+                            "options": frame.options, "version": version, "lanes": lane_path,
+                            "format": "png-rgb8"},
                            sort_keys=True)
     return hashlib.sha256(canonical.encode()).hexdigest()

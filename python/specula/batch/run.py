@@ -105,6 +105,10 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
     frames, errors = manifest_file.read_manifest(manifest)
     result.failed += [(line, None, str(e)) for line, e in errors]
     version = specula.version()
+    # A frame counts as complete when its stored key is the one this client's lanes would give:
+    # frames rendered by workers on the other lane path are rendered again (both paths give the
+    # same bytes, tests/test_lane_path.cpp, so this costs time, never a wrong frame).
+    lane_path = specula.lane_path()
 
     scenes, todo = {}, []  # scene file -> (hash, payload) or ManifestError; frames to render
     for frame in frames:
@@ -121,7 +125,7 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
                 result.failed.append((frame.line, frame.out, str(loaded)))
                 continue
             scene_hash, payload = loaded
-        key = manifest_file.frame_key(scene_hash, frame, version)
+        key = manifest_file.frame_key(scene_hash, frame, version, lane_path)
         if is_complete(os.path.join(out_dir, frame.out), key):
             result.skipped.append(frame.out)
         else:
@@ -157,7 +161,9 @@ def run_batch(manifest, out_dir, client, progress=sys.stderr):
         index, frame, scene_hash, payload, key, attempt = futures.pop(future)
         path = os.path.join(out_dir, frame.out)
         try:
-            data = future.result()
+            data, worker_lanes = future.result()
+            if worker_lanes != lane_path:
+                key = manifest_file.frame_key(scene_hash, frame, version, worker_lanes)
             write_atomically(path, data)
             write_atomically(path + ".key", (key + "\n").encode("ascii"))
             result.rendered.append(frame.out)

@@ -67,8 +67,9 @@ def _renderer(threads):
 
 def render_frame(client_version, scene_hash, builtin, payload, scene_index, options, threads,
                  threads_by_host):
-    """PNG bytes (8-bit sRGB RGB) of one frame. Raises specula.Error with the library's message,
-    or RuntimeError when this worker's specula is not the client's version."""
+    """(PNG bytes (8-bit sRGB RGB), this worker's lane path) of one frame. Raises specula.Error
+    with the library's message, or RuntimeError when this worker's specula is not the client's
+    version."""
     if specula.version() != client_version:
         raise RuntimeError(f"this worker runs specula {specula.version()}, the client "
                            f"{client_version}: install the same version on every worker")
@@ -76,4 +77,4 @@ def render_frame(client_version, scene_hash, builtin, payload, scene_index, opti
     if threads is None:
         threads = render_threads(threads_by_host)
     image = _renderer(threads).render(scene, **options)
-    return png.encode(image, alpha=False)
+    return png.encode(image, alpha=False), specula.lane_path()
