@@ -1,6 +1,7 @@
 // The textured glTF sample models (SPECULA_MODELS_DIR; skipped when absent): what each model's
 // README says must be seen, at specific pixels, and every model against the double reference
-// renderer with the same texture sampling (tests/support/reference_texturing.h).
+// renderer with the same texture sampling (tests/support/reference_texturing.h), and --cosn auto
+// against exact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "renderer/cosn_choice.h"
 #include "renderer/rgba8_image.h"
+#include "renderer/scene_shader.h"
 #include "scene/gltf_import.h"
 #include "tests/support/paths.h"
 #include "tests/support/reference_renderer.h"
@@ -178,6 +181,37 @@ TEST(TextureModels, EveryModelMatchesTheDoubleReference) {
     EXPECT_LE(worst, 32) << name;
     EXPECT_LE(beyond_one, o.width * o.height / 200) << name;
   }
+}
+
+// --cosn auto on textured materials (n per pixel from a metallic-roughness texture, the method
+// chosen over the texture's range of n): every channel within the tolerance of the exact render,
+// plus the one level a rounding near a level boundary can add.
+TEST(TextureModels, AutoRendersWithinTheToleranceOfTheExactRender) {
+  SPECULA_REQUIRE_MODELS();
+  int varying = 0;
+  for (const char* name : kTexturedModels) {
+    const Scene scene = load_model(name);
+    FrameOptions o;
+    o.width = 320;
+    o.height = 240;
+    o.cosn = "exact";
+    const Rgba8Image exact = render_rgba8(scene, o);
+    o.cosn = "auto";
+    o.tolerance = 1.0;
+    std::vector<ShininessRange> ranges;
+    textured_shininess_ranges(scene, ranges);
+    for (const MaterialChoice& c : choose_cosn_methods(scene, o, ranges)) {
+      EXPECT_LE(c.bound_levels, o.tolerance) << name << " " << c.material;
+      if (c.varying_n) ++varying;
+    }
+    const Rgba8Image automatic = render_rgba8(scene, o);
+    ASSERT_EQ(exact.pixels.size(), automatic.pixels.size());
+    int worst = 0;
+    for (size_t i = 0; i < exact.pixels.size(); ++i)
+      worst = std::max(worst, std::abs(int(exact.pixels[i]) - int(automatic.pixels[i])));
+    EXPECT_LE(worst, 2) << name;
+  }
+  EXPECT_GT(varying, 0) << "no model had a material with n per pixel: the test shows nothing";
 }
 
 }  // namespace
