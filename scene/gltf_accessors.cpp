@@ -15,17 +15,6 @@ namespace {
 
 constexpr AccessorRule kIndexRule{"indices", 1, 1, false, false, true};
 
-int component_size(int component_type) {
-  switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;  // not allowed in glTF 2.0 (INT and DOUBLE included)
-  }
-}
 
 int component_count(int type) {
   switch (type) {
@@ -180,6 +169,18 @@ void apply_sparse(const GltfSource& source, int accessor_index, size_t element_s
 }
 
 }  // namespace
+
+int component_size(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;  // not allowed in glTF 2.0 (INT and DOUBLE included)
+  }
+}
 
 int read_floats(const GltfSource& source, int accessor_index, const AccessorRule& rule,
                 std::vector<float>& out) {

@@ -31,6 +31,10 @@ inline constexpr AccessorRule kTexcoordRule{"TEXCOORD_0", 2, 2, true, true, fals
 inline constexpr AccessorRule kTexcoord1Rule{"TEXCOORD_1", 2, 2, true, true, false};
 inline constexpr AccessorRule kTangentRule{"TANGENT", 4, 4, true, false, false};
 
+// Bytes of one component of glTF componentType `component_type`; 0 for a type glTF 2.0 does
+// not allow (INT and DOUBLE included).
+int component_size(int component_type);
+
 // Decodes accessor `accessor_index` into out (count x components floats, element-major);
 // normalized integers map to [0, 1] (unsigned) or [-1, 1] (signed). Returns the component count.
 int read_floats(const GltfSource& source, int accessor_index, const AccessorRule& rule,

@@ -1,6 +1,8 @@
 // The checks of gltf_validation.h, one function per kind of object.
 #include "scene/gltf_validation.h"
 
+#include "scene/gltf_accessors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -18,18 +20,6 @@ std::string num(double v) {
 }
 
 std::string at(const char* kind, size_t index) { return std::string(kind) + " " + std::to_string(index); }
-
-int component_bytes(int component_type) {
-  switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
 
 void check_version(const GltfSource& source) {
   // "X.Y": the major version is what precedes the dot.
@@ -58,7 +48,7 @@ void check_accessors(const tinygltf::Model& model, Lines& out) {
     const tinygltf::Accessor& a = model.accessors[i];
     const std::string where = at("accessor", i);
     if (a.count < 1) out.push_back(where + ": count 0 is below the minimum 1 (glTF 2.0 schema, accessor.count)");
-    const int size = component_bytes(a.componentType);
+    const int size = component_size(a.componentType);
     if (size > 0 && a.bufferView >= 0 && size_t(a.bufferView) < model.bufferViews.size()) {
       const size_t view_offset = model.bufferViews[size_t(a.bufferView)].byteOffset;
       const size_t alignment = attributes.count(int(i)) ? 4 : size_t(size);
