@@ -220,8 +220,10 @@ if(SPECULA_FUZZ)
 endif()
 # No AVX instruction in the baseline objects and the portable set, and no global symbol but the
 # entry points in any set (scripts/check_lane_isolation.py): the final link can never hand an
-# AVX2 copy of an inline function or template instantiation to the baseline path.
-if(SPECULA_BUILD_TESTS)
+# AVX2 copy of an inline function or template instantiation to the baseline path. Not in
+# sanitizer builds: the sanitizers add module constructors of their own (prioritised
+# .init_array.NNNNN sections, which register instrumented globals and run no lane code).
+if(SPECULA_BUILD_TESTS AND NOT SPECULA_SANITIZE)
   get_property(_specula_parts GLOBAL PROPERTY SPECULA_LANE_SET_PARTS)
   set(_specula_sets ${SPECULA_LANE_OBJECTS} ${_specula_parts})
   set(_specula_baseline $<TARGET_OBJECTS:specula_glue>)
