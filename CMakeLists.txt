@@ -124,8 +124,9 @@ foreach(set ${SPECULA_LANE_SETS})
   add_library(specula_set_flags_${set} INTERFACE)
   target_compile_definitions(specula_set_flags_${set} INTERFACE SPECULA_LANE_SET_NAME=${set})
   # Static locals of inline functions as weak symbols, not STB_GNU_UNIQUE (which the partial
-  # link could not make local).
-  target_compile_options(specula_set_flags_${set} INTERFACE -fno-gnu-unique)
+  # link could not make local); GCC's default. Clang emits no unique symbols and has no flag.
+  target_compile_options(specula_set_flags_${set} INTERFACE
+                         $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   if(set STREQUAL "avx2")
     target_compile_options(specula_set_flags_${set} INTERFACE -mavx2 -mfma)
     target_compile_definitions(specula_set_flags_${set} INTERFACE SPECULA_SIMD_AVX2=1)
