@@ -16,15 +16,19 @@
 // window, spot cone) and each material's ambient, kd, ks and emissive with --model and --n applied
 // to every material. The GLSL fragment shader evaluates docs/design.md's equations per pixel:
 // normals interpolated and renormalised (flipped on back faces of double-sided materials),
-// S = cosn(x, n) = x^n for x > 0 else 0, S = 0 where N·L <= 0, then the sRGB curve; GL rounds the
-// result to 8 bits. llvmpipe's pow is its own polynomial approximation.
+// S = cosn(x, n) = x^n for x > 0 else 0, S = 0 where N·L <= 0; the colour is clamped and GL's
+// sRGB framebuffer (GL_SRGB8_ALPHA8, GL_FRAMEBUFFER_SRGB) encodes it to 8 bits, which costs
+// llvmpipe less than the sRGB curve in the shader. llvmpipe's pow is its own polynomial
+// approximation. The shader is generated per row (fragment_shader) with the lights' types known.
 // The llvmpipe side uploads the vertex and index buffers once (as a GL program would); each
 // frame is clear, one draw per instance into a framebuffer object and glReadPixels into the
-// caller's buffer (specula's frame ends with the image in the caller's memory too). The specula side calls Renderer::render once per frame, prepare included.
+// caller's buffer (specula's frame ends with the image in the caller's memory too). The specula
+// side calls Renderer::render once per frame, prepare included.
 // --lights L keeps the first L lights of a scene (the sphere scenes are built with L lights).
 // Threads: specula renders with --threads T workers (the calling thread included); llvmpipe gets
 // LP_NUM_THREADS=T raster threads beside its calling thread. Pin both to the same T CPUs
-// (taskset) to give them the same cores.
+// (taskset) to give them the same cores. On one CPU, LP_NUM_THREADS=1 is llvmpipe's faster choice
+// (0, rasterising on the calling thread, was slower on the 1M-triangle sphere).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -214,15 +218,16 @@ void main() {
 }
 )";
 
-// docs/design.md "The shading model"; light types 0 point, 1 directional, 2 spot
-// (specula::LightType).
-// NUM_LIGHTS is defined before it (a constant loop count: llvmpipe unrolls the light loop).
-const char* kFragmentShader = R"(
+// docs/design.md "The shading model", specialised per frame as a GL program would specialise
+// its shader permutations: the light loop is unrolled with each light's type and range window
+// known when the shader is compiled, and Phong or Blinn chosen then (llvmpipe runs a uniform
+// branch with masks, so both sides of it would cost every fragment).
+std::string fragment_shader(const std::vector<specula::ShadingLight>& lights, bool blinn) {
+  std::ostringstream s;
+  s << R"(#version 330 core
 in vec3 world_position;
 in vec3 world_normal;
 out vec4 color;
-const int num_lights = NUM_LIGHTS;
-uniform int light_type[8];
 uniform vec3 light_radiance[8];
 uniform vec3 light_position[8];
 uniform vec3 light_to_light[8];
@@ -232,15 +237,10 @@ uniform float light_cone_offset[8];
 uniform vec3 eye;
 uniform bool orthographic;
 uniform vec3 to_viewer;
-uniform bool blinn;
 uniform float n;
 uniform bool double_sided;
 uniform vec3 ambient, kd, ks, emissive;
 float cosn(float x) { return (x > 0.0 && n > 0.0) ? pow(x, n) : 0.0; }
-float srgb(float c) {
-  c = clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-}
 void main() {
   vec3 v = orthographic ? to_viewer : eye - world_position;
   v = dot(v, v) > 1e-20 ? normalize(v) : vec3(0.0);
@@ -248,43 +248,39 @@ void main() {
   nn = dot(nn, nn) > 1e-20 ? normalize(nn) : v;
   if (double_sided && !gl_FrontFacing) nn = -nn;
   vec3 diffuse = vec3(0.0), specular = vec3(0.0);
-  for (int i = 0; i < num_lights; ++i) {
-    vec3 l = light_to_light[i];
-    float attenuation = 1.0;
-    if (light_type[i] != 1) {
-      vec3 d = light_position[i] - world_position;
-      float d2 = dot(d, d);
-      if (d2 <= 1e-20) continue;
-      l = d / sqrt(d2);
-      attenuation = 1.0 / d2;
-      if (light_inv_range4[i] > 0.0)
-        attenuation *= clamp(1.0 - d2 * d2 * light_inv_range4[i], 0.0, 1.0);
-      if (light_type[i] == 2) {
-        float cone = clamp(dot(l, light_to_light[i]) * light_cone_scale[i] + light_cone_offset[i], 0.0, 1.0);
-        attenuation *= cone * cone;
-      }
+)";
+  for (size_t k = 0; k < lights.size(); ++k) {
+    const specula::ShadingLight& light = lights[k];
+    s << "  {\n    const int i = " << k << ";\n    vec3 l = light_to_light[i];\n"
+      << "    float attenuation = 1.0;\n";
+    if (light.type != specula::LightType::directional) {
+      s << "    vec3 d = light_position[i] - world_position;\n    float d2 = dot(d, d);\n"
+        << "    l = d2 > 1e-20 ? d / sqrt(d2) : vec3(0.0);\n"
+        << "    attenuation = d2 > 1e-20 ? 1.0 / d2 : 0.0;\n";
+      if (light.inv_range4 > 0.0f)
+        s << "    attenuation *= clamp(1.0 - d2 * d2 * light_inv_range4[i], 0.0, 1.0);\n";
+      if (light.type == specula::LightType::spot)
+        s << "    float cone = clamp(dot(l, light_to_light[i]) * light_cone_scale[i] + "
+          << "light_cone_offset[i], 0.0, 1.0);\n    attenuation *= cone * cone;\n";
     }
-    float ndl = dot(nn, l);
-    if (ndl <= 0.0) continue;
-    diffuse += light_radiance[i] * (ndl * attenuation);
-    float x;
-    if (blinn) {
-      vec3 h = l + v;
-      x = dot(h, h) > 1e-20 ? dot(nn, normalize(h)) : 0.0;
-    } else {
-      x = 2.0 * ndl * dot(nn, v) - dot(l, v);
-    }
-    specular += light_radiance[i] * (attenuation * cosn(x));
+    s << "    float ndl = dot(nn, l);\n    if (ndl > 0.0) {\n"
+      << "      diffuse += light_radiance[i] * (ndl * attenuation);\n";
+    if (blinn)
+      s << "      vec3 h = l + v;\n      float x = dot(h, h) > 1e-20 ? dot(nn, normalize(h)) : 0.0;\n";
+    else
+      s << "      float x = 2.0 * ndl * dot(nn, v) - dot(l, v);\n";
+    s << "      specular += light_radiance[i] * (attenuation * cosn(x));\n    }\n  }\n";
   }
-  vec3 c = ambient + kd * diffuse + ks * specular + emissive;
-  color = vec4(srgb(c.r), srgb(c.g), srgb(c.b), 1.0);
+  s << R"(  vec3 c = ambient + kd * diffuse + ks * specular + emissive;
+  color = vec4(clamp(c, 0.0, 1.0), 1.0);
 }
 )";
+  return s.str();
+}
 
-GLuint compile(GLenum type, const char* source, const std::string& prefix = "") {
+GLuint compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
-  const char* parts[2] = {prefix.c_str(), source};
-  glShaderSource(s, 2, parts, nullptr);
+  glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -316,7 +312,7 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glGenRenderbuffers(2, buffers_rb);
   glBindRenderbuffer(GL_RENDERBUFFER, buffers_rb[0]);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, a.width, a.height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, a.width, a.height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers_rb[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, buffers_rb[1]);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, a.width, a.height);
@@ -324,19 +320,6 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("incomplete framebuffer");
   std::vector<unsigned char> rgba(static_cast<size_t>(a.width) * a.height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader,
-                                  "#version 330 core\n#define NUM_LIGHTS " +
-                                      std::to_string(std::max<size_t>(scene.lights.size(), 1)) +
-                                      "\n"));
-  glLinkProgram(program);
-  GLint linked = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
-  if (!linked) fail("GLSL program does not link");
-  glUseProgram(program);
-  auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
 
   specula::FrameOptions fo;
   fo.width = a.width;
@@ -346,6 +329,17 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
   std::vector<specula::ShadingLight> lights;
   specula::prepare_frame_lights(scene, fo, lights);
   if (lights.size() > kMaxLights) fail("more than 8 lights");
+  const bool blinn = fo.overrides.model == specula::ShadingModel::blinn;
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_shader(lights, blinn).c_str()));
+  glLinkProgram(program);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked) fail("GLSL program does not link");
+  glUseProgram(program);
+  glEnable(GL_FRAMEBUFFER_SRGB);  // GL encodes sRGB on write, as a GL program would
+  auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
   const int nl = static_cast<int>(lights.size());
   for (int i = 0; i < nl; ++i) {
     const specula::ShadingLight& l = lights[i];
@@ -354,7 +348,6 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
       std::snprintf(full, sizeof full, "%s[%d]", name, i);
       return loc(full);
     };
-    glUniform1i(at("light_type"), static_cast<int>(l.type));
     glUniform3fv(at("light_radiance"), 1, glm::value_ptr(l.radiance));
     glUniform3fv(at("light_position"), 1, glm::value_ptr(l.position));
     glUniform3fv(at("light_to_light"), 1, glm::value_ptr(l.to_light));
@@ -365,7 +358,6 @@ int run_llvmpipe(const Args& a, const specula::Scene& scene) {
   glUniform3fv(loc("eye"), 1, glm::value_ptr(camera.viewer.position));
   glUniform1i(loc("orthographic"), camera.viewer.orthographic);
   glUniform3fv(loc("to_viewer"), 1, glm::value_ptr(camera.viewer.to_viewer));
-  glUniform1i(loc("blinn"), fo.overrides.model == specula::ShadingModel::blinn);
 
   struct Draw {
     GLuint vao = 0;
