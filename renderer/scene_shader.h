@@ -52,15 +52,16 @@ inline VaryingLayout varying_layout(bool position_from_w, bool has_colors, Textu
 
 // Per material, the range of n its pixels can have (Material::shininess units): textured
 // materials vary over [shininess_min, shininess_max] read at load, down to 0 with a normal map
-// (Toksvig's factor only lowers n); others are uniform.
+// (Toksvig's factor only lowers n); others, and textured ones whose range is one n (no
+// metallic-roughness texture, no normal map), are uniform.
 inline void textured_shininess_ranges(const Scene& scene, std::vector<ShininessRange>& out) {
   out.assign(scene.materials.size(), ShininessRange{});
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     const Material& mat = scene.materials[m];
     if (!mat.has_textures()) continue;
-    out[m].varying = true;
     out[m].lo = mat.normal_texture.used() ? 0.0f : std::min(mat.shininess_min, mat.shininess_max);
     out[m].hi = std::max(mat.shininess_min, mat.shininess_max);
+    out[m].varying = out[m].lo < out[m].hi;
   }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/cosn_choice.h"
+#include "renderer/scene_shader.h"
 #include "scene/builtin_scenes.h"
 #include "shading/shading_material.h"
 
@@ -125,6 +126,38 @@ TEST(CosnRangeChoice, ShininessOverrideMakesNUniform) {
   const MaterialChoice c = choose_cosn_methods(scene, o, ranges)[1];
   EXPECT_FALSE(c.varying_n);
   EXPECT_EQ(c.n, 50.0);
+}
+
+// A textured material's n varies per pixel only through a metallic-roughness texture whose
+// range is more than one n, or a normal map (Toksvig lowers n towards 0); a base colour texture
+// alone leaves n uniform, so its choice is the uniform one (any method, "n = ..." in reports).
+TEST(CosnRangeChoice, TexturedMaterialsVaryOnlyWhereTheirNCan) {
+  Scene scene = make_builtin_scene("default");
+  ASSERT_GE(scene.materials.size(), 4u);
+  for (Material& m : scene.materials) m.shininess_min = m.shininess_max = m.shininess;
+  scene.materials[0].base_color_texture.texture = 0;  // colour only
+  scene.materials[1].metallic_roughness_texture.texture = 0;
+  scene.materials[1].shininess_min = 10.0f, scene.materials[1].shininess_max = 300.0f;
+  scene.materials[2].metallic_roughness_texture.texture = 0;  // a constant texture: one n
+  scene.materials[3].normal_texture.texture = 0;
+  std::vector<ShininessRange> ranges;
+  textured_shininess_ranges(scene, ranges);
+  ASSERT_EQ(ranges.size(), scene.materials.size());
+  EXPECT_FALSE(ranges[0].varying);
+  EXPECT_TRUE(ranges[1].varying);
+  EXPECT_EQ(ranges[1].lo, 10.0f);
+  EXPECT_EQ(ranges[1].hi, 300.0f);
+  EXPECT_FALSE(ranges[2].varying);
+  EXPECT_TRUE(ranges[3].varying);
+  EXPECT_EQ(ranges[3].lo, 0.0f);
+  EXPECT_EQ(ranges[3].hi, scene.materials[3].shininess);
+  for (size_t m = 4; m < ranges.size(); ++m) EXPECT_FALSE(ranges[m].varying) << m;
+  FrameOptions o;
+  o.cosn = "auto";
+  const std::vector<MaterialChoice> choices = choose_cosn_methods(scene, o, ranges);
+  EXPECT_FALSE(choices[0].varying_n);
+  EXPECT_EQ(choices[0].n, scene.materials[0].shininess);
+  EXPECT_TRUE(choices[1].varying_n);
 }
 
 }  // namespace
