@@ -123,8 +123,8 @@ thread count. Errors raise specula.Error with the library's message; a bad model
 
 const std::string& render_function_doc() {
   static const std::string doc = std::string(kRenderDoc) +
-      "\n\nthreads: 0 for every hardware thread; a Renderer is made for this call (keep a "
-      "specula.Renderer to reuse one).";
+      "\n\nthreads: 0 for every CPU this process may run on (its affinity); a Renderer is made "
+      "for this call (keep a specula.Renderer to reuse one).";
   return doc;
 }
 
@@ -134,7 +134,7 @@ void bind_render(py::module_& m) {
   py::class_<PyRenderer>(m, "Renderer",
                          "A reusable renderer: its worker threads start once, in the constructor.")
       .def(py::init<int>(), py::arg("threads") = 0,
-           "threads: 0 for every hardware thread, else 1..1024.")
+           "threads: 0 for every CPU this process may run on (its affinity), else 1..1024.")
       .def_property_readonly("threads", &PyRenderer::threads,
                              "Worker count, the calling thread included.")
       .def_property_readonly("last_report", &PyRenderer::last_report,
