@@ -252,6 +252,29 @@ inline void store_records4(float* p, const F8 in[4]) {
   _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(r0, r1, 0x31));
   _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(r2, r3, 0x31));
 }
+// Records of three floats (vec3 arrays), eight at a time: out[j] lane k = p[3k + j];
+// store_records3 is the inverse (p[3k + j] = in[j] lane k, exactly 24 floats written).
+inline void load_records3(const float* p, F8 out[3]) {
+  const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+  // As the int32 load_records3 below: blend each field's lanes from the vector that holds them,
+  // then move lane (3k + j) % 8 to lane k.
+  const __m256 f0 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24);
+  const __m256 f1 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x24), c, 0x49);
+  const __m256 f2 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x49), c, 0x92);
+  out[0].v = _mm256_permutevar8x32_ps(f0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+  out[1].v = _mm256_permutevar8x32_ps(f1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+  out[2].v = _mm256_permutevar8x32_ps(f2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+}
+inline void store_records3(float* p, const F8 in[3]) {
+  // The inverse permutations put field j of record k at lane (3k + j) % 8, then each output
+  // vector takes its lanes from the field they hold.
+  const __m256 g0 = _mm256_permutevar8x32_ps(in[0].v, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+  const __m256 g1 = _mm256_permutevar8x32_ps(in[1].v, _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2));
+  const __m256 g2 = _mm256_permutevar8x32_ps(in[2].v, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+  _mm256_storeu_ps(p, _mm256_blend_ps(_mm256_blend_ps(g0, g1, 0x92), g2, 0x24));
+  _mm256_storeu_ps(p + 8, _mm256_blend_ps(_mm256_blend_ps(g0, g1, 0x24), g2, 0x49));
+  _mm256_storeu_ps(p + 16, _mm256_blend_ps(_mm256_blend_ps(g0, g1, 0x49), g2, 0x92));
+}
 
 // Lane k: element 2k + element 2k + 1 of the sixteen floats a, b (a first).
 inline F8 add_adjacent_pairs(F8 a, F8 b) {

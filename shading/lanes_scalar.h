@@ -246,6 +246,16 @@ inline void store_records4(float* p, const F8 in[4]) {
   for (int k = 0; k < 8; ++k)
     for (int f = 0; f < 4; ++f) p[4 * k + f] = in[f].v[k];
 }
+// Records of three floats (vec3 arrays), eight at a time: out[j] lane k = p[3k + j];
+// store_records3 is the inverse (p[3k + j] = in[j] lane k, exactly 24 floats written).
+inline void load_records3(const float* p, F8 out[3]) {
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) out[j].v[k] = p[3 * k + j];
+}
+inline void store_records3(float* p, const F8 in[3]) {
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) p[3 * k + j] = in[j].v[k];
+}
 
 // ---- horizontal (same association order as the AVX2 version) ----
 inline F8 add_adjacent_pairs(F8 a, F8 b) {

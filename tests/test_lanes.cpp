@@ -291,6 +291,19 @@ TEST(Lanes, RecordsOfFourAndThreeFieldsLoadGatherAndStore) {
     for (int j = 0; j < 3; ++j) EXPECT_EQ(t[j][k], 100 + 3 * k + j) << "lane " << k << " field " << j;
 }
 
+TEST(Lanes, RecordsOfThreeFloatsLoadAndStoreExactlyTwentyFour) {
+  float in[26], out[26];
+  for (int i = 0; i < 26; ++i) in[i] = static_cast<float>(i) + 0.5f, out[i] = -1.0f;
+  F8 f[3];
+  load_records3(in + 1, f);  // records 0..7 of in + 1: no alignment needed
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(f[j][k], in[1 + 3 * k + j]) << "lane " << k << " field " << j;
+  store_records3(out + 1, f);
+  EXPECT_EQ(out[0], -1.0f);
+  EXPECT_EQ(out[25], -1.0f);
+  for (int i = 0; i < 24; ++i) EXPECT_EQ(out[1 + i], in[1 + i]) << "float " << i;
+}
+
 TEST(Lanes, AddAdjacentPairsSumsEachPairOfSixteenInOrder) {
   float v[16];
   for (int i = 0; i < 16; ++i) v[i] = static_cast<float>(1 << i);  // every sum is exact and distinct
