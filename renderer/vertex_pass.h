@@ -34,9 +34,11 @@ InstanceTransform instance_transform(const glm::mat4& world, const glm::mat4& cl
 // Sizes `out` for every vertex of `mesh` (allocates only beyond its capacity).
 void size_instance_vertices(const Mesh& mesh, const VaryingLayout& layout, InstanceVertices& out);
 
-// Vertices [begin, end) of `mesh` into `out` (sized by size_instance_vertices):
-// clip = clip_matrix * p, varyings per `layout`. Widens `bounds` by their world positions
-// (world * p in float, as world_bounds(scene) computes them).
+// Vertices [begin, end) of `mesh` into `out` (sized by size_instance_vertices), writing nothing
+// of other vertices, so threads may share `out` over disjoint ranges: clip = clip_matrix * p,
+// varyings per `layout`, bit for bit as glm computes them one vertex at a time. Widens `bounds` by
+// their world positions (world * p in float, as world_bounds(scene) computes them), to the same
+// bits as glm::min / glm::max applied in vertex order.
 void transform_vertices(const Mesh& mesh, const InstanceTransform& transform,
                         const VaryingLayout& layout, std::size_t begin, std::size_t end,
                         InstanceVertices& out, Bounds& bounds);
