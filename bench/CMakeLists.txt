@@ -28,6 +28,15 @@ endif()
 if(OSMESA_FOUND)
   add_executable(bench_llvmpipe bench_llvmpipe.cpp)
   target_link_libraries(bench_llvmpipe PRIVATE specula_internal PkgConfig::OSMESA)
+  # Equal work, not speed: every scene, light count, n and model of the matrix drawn small by both
+  # sides must agree within 40 dB PSNR, with the same pixels covered.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(SPECULA_BUILD_TESTS AND Python3_Interpreter_FOUND)
+    add_test(NAME LlvmpipeComparisonDrawsTheSameImages
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/llvmpipe_matrix.py --check
+                     --bin $<TARGET_FILE:bench_llvmpipe> --out ${CMAKE_CURRENT_BINARY_DIR}/llvmpipe-check.md)
+    set_tests_properties(LlvmpipeComparisonDrawsTheSameImages PROPERTIES LABELS fast)
+  endif()
 else()
   message(STATUS "bench_llvmpipe skipped: OSMesa (pkg-config osmesa, libosmesa6-dev) not found")
 endif()

@@ -11,6 +11,12 @@ compared over the pixels both cover (PSNR, max 8-bit difference).
 
     /usr/bin/python3 scripts/llvmpipe_matrix.py --out llvmpipe.md          # the full matrix
     /usr/bin/python3 scripts/llvmpipe_matrix.py --quick --out quick.md     # a reduced one
+    /usr/bin/python3 scripts/llvmpipe_matrix.py --check                    # equal work only
+
+--check draws every scene, light count, n and model of the full matrix at 320x180, one frame a
+side, and exits 1 unless every image is within 40 dB PSNR and 2 levels (8-bit) of llvmpipe's over
+the pixels both cover and at most 0.5 % of the pixels are covered by one side only (the ctest of
+the comparison; a specular term 10 % off already moves pixels by 5-7 levels).
 """
 import argparse
 import datetime
@@ -30,6 +36,9 @@ FULL = dict(
 QUICK = dict(
     sizes=[(1280, 720)], scenes=["sphere:1000", "sphere:100000", "sphere:1000000"],
     lights=[4], ns=[32], models=["blinn"], threads=[1, 2])
+CHECK = dict(
+    sizes=[(320, 180)], scenes=["sphere:1000", "default"], lights=[1, 4], ns=[32, 1000],
+    models=["phong", "blinn"], threads=[1])
 SIDES = [("llvmpipe", None), ("specula", "pow-float"), ("specula", "auto")]
 
 
@@ -60,11 +69,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--bin", default="build/bin/bench_llvmpipe")
     ap.add_argument("--quick", action="store_true", help="the reduced matrix (1280x720, spheres)")
+    ap.add_argument("--check", action="store_true",
+                    help="equal work only: small frames, fails below 40 dB (see above)")
     ap.add_argument("--frames", type=int, default=20, help="timed frames per process after the first")
     ap.add_argument("--processes", type=int, default=3, help="processes per side and row")
     ap.add_argument("--out", help="Markdown file (default: stdout)")
     args = ap.parse_args()
-    m = QUICK if args.quick else FULL
+    m = CHECK if args.check else QUICK if args.quick else FULL
+    if args.check:
+        args.frames, args.processes = 1, 1
+    failures = []
     allowed = sorted(os.sched_getaffinity(0))
     rows = [r for r in itertools.product(m["scenes"], m["sizes"], m["lights"], m["ns"],
                                          m["models"], m["threads"]) if r[5] <= len(allowed)]
@@ -91,6 +105,13 @@ def main():
                 cell[key] = (med, f"{med:.1f} [{q1:.1f}-{q3:.1f}]", statistics.median(firsts))
             diff = {key: compare(args.bin, images["llvmpipe"], images[key])
                     for key in ("pow-float", "auto")}
+            for key, d in diff.items():
+                covered, only_one = int(d["covered"]), int(d["only_one"])
+                if (float(d["psnr_db"]) < 40.0 or int(d["max_diff"]) > 2
+                        or only_one > 0.005 * max(covered, 1)):
+                    failures.append(f"{row} {key}: PSNR {d['psnr_db']} dB, max difference "
+                                    f"{d['max_diff']}, {only_one} of {covered} pixels covered "
+                                    "by one side only")
             lp = cell["llvmpipe"][0]
             lines.append(
                 f"| {scene} | {w}x{h} | {lights} | {n} | {model} | {threads} "
@@ -128,6 +149,9 @@ def main():
             f.write(text)
     else:
         sys.stdout.write(text)
+    for f in failures:
+        print("not equal work: " + f, file=sys.stderr)
+    sys.exit(1 if failures else 0)
 
 
 if __name__ == "__main__":
