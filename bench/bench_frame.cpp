@@ -10,7 +10,9 @@
 //   default run:  sphere:1000, sphere:100000, sphere:1000000, default at 1280x720 and 1920x1080,
 //                 4 lights, n = 32, blinn, exact and auto; and redraw/ of default and large
 //                 at 1280x720, 1 and 4 lights, n 32 and 1000, blinn, pow-float, auto and
-//                 schlick (the cheapest method: the floor of the shading stage);
+//                 schlick (the cheapest method: the floor of the shading stage), and of
+//                 sphere:1000 (pixel-bound: the llvmpipe comparison's rows) at 1280x720,
+//                 pow-float, Blinn with 1 and 4 lights and Phong with 4;
 //                 shade/ of the same scenes: the shade pass alone (FrameStats::shade_seconds)
 //                 of pow-float, auto, schlick and no highlight (ks = 0) drawn in turn in one
 //                 loop, so that load on the machine hits all four alike (the figures of
@@ -297,6 +299,8 @@ int main(int argc, char** argv) {
         for (float n : {32.0f, 1000.0f})
           for (const char* cosn : {"pow-float", "auto", "schlick"})
             add({scene, 1280, 720, lights, n, ShadingModel::blinn, cosn}, true);
+    for (int lights : {1, 4}) add({"sphere:1000", 1280, 720, lights, 32.0f, ShadingModel::blinn, "pow-float"}, true);
+    add({"sphere:1000", 1280, 720, 4, 32.0f, ShadingModel::phong, "pow-float"}, true);
   }
   for (const char* scene : {"sphere:1000000", "large", "default"})
     for (int threads : {1, 2}) {
