@@ -14,8 +14,8 @@ namespace specula::raster {
 // Plane floats [0, count) of eight lanes' triangles, one F8 per float of a plane record (stride
 // floats, a multiple of 8 >= count): broadcast when every lane has the same triangle (big
 // triangles), else each lane's record read with plain loads and transposed eight floats at a
-// time (load_transposed8) — a gather per float costs about four times as much. Same values
-// either way, so the results are identical. kCount >= 0 fixes count at compile time (the loops unroll).
+// time — a gather per float costs about four times as much. Same values either way, so the
+// results are identical. kCount >= 0 fixes count at compile time (the loops unroll).
 template <int kCount = -1>
 inline void fetch_planes(const float* planes, int stride, int count, I8 slot,
                          F8* out /* round_up(count, 8) */) {
@@ -30,10 +30,11 @@ inline void fetch_planes(const float* planes, int stride, int count, I8 slot,
   const float* record[8];
   for (int k = 0; k < 8; ++k) record[k] = planes + static_cast<std::size_t>(slots[k]) * stride;
   for (int first = 0; first < count; first += 8) {
+    F8* block = out + first;
     // Eight floats from `first`: records are whole rows of eight (plane_layout.h); floats past
     // `count` are read and ignored.
-    load_transposed8(record, out + first);
-    for (int k = 0; k < 8; ++k) record[k] += 8;
+    for (int k = 0; k < 8; ++k) block[k] = F8::loadu(record[k] + first);
+    transpose8(block);
   }
 }
 

@@ -449,18 +449,6 @@ class ScopedFlushDenormals {
   unsigned saved_;
 };
 
-// ---- rows of eight ----
-// Floats [0, 8) of eight rows: out[f] lane k = rows[k][f], the values of loading each row and
-// transpose8, with the halves of two rows paired by the loads (fewer shuffles than transpose8).
-inline void load_transposed8(const float* const rows[8], F8 out[8]) {
-  using lanes_detail::two_records;
-  lanes_detail::records4_to_fields(two_records(rows[0], rows[4]), two_records(rows[1], rows[5]),
-                                   two_records(rows[2], rows[6]), two_records(rows[3], rows[7]), out);
-  lanes_detail::records4_to_fields(two_records(rows[0] + 4, rows[4] + 4), two_records(rows[1] + 4, rows[5] + 4),
-                                   two_records(rows[2] + 4, rows[6] + 4), two_records(rows[3] + 4, rows[7] + 4),
-                                   out + 4);
-}
-
 inline constexpr const char* kLaneIsa = "avx2";
 
 }  // namespace specula

@@ -445,13 +445,6 @@ class ScopedFlushDenormals {
   unsigned saved_ = 0;
 };
 
-// ---- rows of eight ----
-// Floats [0, 8) of eight rows: out[f] lane k = rows[k][f] (as the AVX2 version).
-inline void load_transposed8(const float* const rows[8], F8 out[8]) {
-  for (int k = 0; k < 8; ++k)
-    for (int f = 0; f < 8; ++f) out[f].v[k] = rows[k][f];
-}
-
 inline constexpr const char* kLaneIsa = "scalar";
 
 }  // namespace specula

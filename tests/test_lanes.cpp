@@ -263,18 +263,6 @@ TEST(Lanes, Transpose8SwapsRowsAndColumns) {
     for (int c = 0; c < 8; ++c) EXPECT_EQ(m[r][c], rows[c][r]) << "row " << r << " column " << c;
 }
 
-TEST(Lanes, LoadTransposed8ReadsEightFloatsOfEachRow) {
-  std::vector<float> table(8 * 40);
-  for (std::size_t i = 0; i < table.size(); ++i) table[i] = static_cast<float>(i) + 0.5f;
-  const int order[8] = {39, 0, 7, 7, 21, 2, 38, 5};  // any rows, repeats too, any float offset
-  const float* rows[8];
-  for (int k = 0; k < 8; ++k) rows[k] = &table[8 * order[k] + k % 3];
-  F8 m[8];
-  load_transposed8(rows, m);
-  for (int f = 0; f < 8; ++f)
-    for (int k = 0; k < 8; ++k) EXPECT_EQ(m[f][k], rows[k][f]) << "field " << f << " lane " << k;
-}
-
 TEST(Lanes, RecordsOfFourAndThreeFieldsLoadGatherAndStore) {
   std::vector<float> table(4 * 40);
   for (std::size_t i = 0; i < table.size(); ++i) table[i] = static_cast<float>(i) + 0.25f;
