@@ -27,10 +27,26 @@ WorkerPool::WorkerPool(int size) : size_(size < 1 ? 1 : size) {
 WorkerPool::WorkerPool(Executor executor)
     : size_(executor.concurrency < 1 ? 1 : executor.concurrency), executor_(std::move(executor)) {}
 
+namespace {
+
+// Polls `ready` for up to `limit`, yielding the CPU between polls (a worker may share its CPU
+// with the thread it waits for); whether it became true.
+template <class Ready>
+bool poll_for(const Ready& ready, std::chrono::microseconds limit) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+}  // namespace
+
 WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
+    stopping_.store(true);
   }
   start_.notify_all();
   for (std::thread& t : threads_) t.join();
@@ -41,16 +57,19 @@ void WorkerPool::run_erased(JobRef job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = job;
-    running_ = static_cast<int>(threads_.size());
-    ++generation_;
+    running_.store(static_cast<int>(threads_.size()));
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
   {
     ScopedFlushDenormals ftz;  // the caller's MXCSR comes back when this scope ends
     job(0);
   }
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return running_ == 0; });
+  const auto finished = [this] { return running_.load(std::memory_order_acquire) == 0; };
+  if (!poll_for(finished, kSpin)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, finished);
+  }
   job_ = {nullptr, nullptr};
 }
 
@@ -58,18 +77,23 @@ void WorkerPool::thread_main(int worker) {
   ScopedFlushDenormals ftz;
   uint64_t seen = 0;
   for (;;) {
-    JobRef job{nullptr, nullptr};
-    {
+    const auto started = [&] {
+      return stopping_.load(std::memory_order_acquire) ||
+             generation_.load(std::memory_order_acquire) != seen;
+    };
+    if (!poll_for(started, kSpin)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-      if (stopping_) return;
-      seen = generation_;
-      job = job_;
+      start_.wait(lock, started);
     }
+    if (stopping_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
+    const JobRef job = job_;  // published before the generation it was read after
     job(worker);
-    {
+    // The last one out wakes the caller if it sleeps; under the mutex, so that the wake cannot
+    // fall between the caller's check and its wait.
+    if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--running_ == 0) done_.notify_one();
+      done_.notify_one();
     }
   }
 }

@@ -9,8 +9,16 @@
 //
 // Not reentrant: one run() at a time (the renderer's busy flag guarantees it). The job must not
 // throw (the renderer catches inside it).
+//
+// A frame runs several jobs back to back (vertex pass, snapping, setup, bins, tiles) with short
+// serial steps between them, so waking a sleeping thread for each (a futex wake and a reschedule,
+// tens of microseconds on a VM) would cost a fixed amount per job. Workers therefore poll for the
+// next job, yielding the CPU, for kSpin after each one before they sleep on the condition
+// variable; the caller polls for their end the same way.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -54,15 +62,17 @@ class WorkerPool {
   void thread_main(int worker);
   void run_on_executor(JobRef job);
 
+  static constexpr std::chrono::microseconds kSpin{200};
+
   int size_ = 1;
   std::optional<Executor> executor_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
-  JobRef job_{nullptr, nullptr};
-  uint64_t generation_ = 0;  // bumped per run(); a thread runs the job once per generation
-  int running_ = 0;          // threads still inside the current job
-  bool stopping_ = false;
+  JobRef job_{nullptr, nullptr};  // written before generation_ is bumped (release)
+  std::atomic<uint64_t> generation_{0};  // bumped per run(); a thread runs the job once per generation
+  std::atomic<int> running_{0};          // threads still inside the current job
+  std::atomic<bool> stopping_{false};
 };
 
 }  // namespace specula
