@@ -346,20 +346,24 @@ DrawResult SceneFrame::draw(const raster::Target& target, WorkerPool& pool, Tile
     w.reserve_for(frame);
   }
   // Tiles are independent (per-tile state only), so the bytes do not depend on which worker
-  // takes which tile.
+  // takes which tile. Workers take runs of `chunk` consecutive tiles: neighbours share the
+  // triangles that cross their edge (whose records are then still in this core's cache) and
+  // render_tiles prefetches the next tile's records within a run. At least 8 runs per worker
+  // are kept for the balance at the end of the frame.
+  const int chunk = std::clamp((last - first) / (8 * pool.size()), 1, 8);
   std::atomic<int> next{first};
   std::atomic<bool> stopped{false};
   std::exception_ptr failure;  // the first exception of any worker, rethrown on this thread
   std::mutex failure_mutex;
   const auto job = [&](int w) {
     try {
-      for (int t = next.fetch_add(1); t < last; t = next.fetch_add(1)) {
+      for (int t = next.fetch_add(chunk); t < last; t = next.fetch_add(chunk)) {
         if (stopped.load(std::memory_order_relaxed) ||
             (cancel && cancel->load(std::memory_order_relaxed))) {
           stopped.store(true, std::memory_order_relaxed);
           return;
         }
-        frame.render_tiles(shader_, target, t, t + 1, tile_workers[w]);
+        frame.render_tiles(shader_, target, t, std::min(t + chunk, last), tile_workers[w]);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
