@@ -83,6 +83,7 @@ def main():
     rows = [r for r in itertools.product(m["scenes"], m["sizes"], m["lights"], m["ns"],
                                          m["models"], m["threads"]) if r[5] <= len(allowed)]
     started = time.time()
+    started_utc = datetime.datetime.now(datetime.timezone.utc)
     load = os.getloadavg()
     lines = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -130,7 +131,7 @@ def main():
     except (OSError, StopIteration):
         pass
     head = [
-        f"Machine: {cpu}, {len(allowed)} CPUs usable; {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC; "
+        f"Machine: {cpu}, {len(allowed)} CPUs usable; started {started_utc:%Y-%m-%d %H:%M} UTC; "
         f"load average at start {load[0]:.1f}; {time.time() - started:.0f} s.",
         f"Command: `/usr/bin/python3 scripts/llvmpipe_matrix.py {' '.join(sys.argv[1:])}` "
         f"({args.processes} processes per side, alternated, {args.frames} frames each after the first).",
